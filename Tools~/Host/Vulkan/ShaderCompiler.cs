@@ -62,7 +62,14 @@ namespace Rill.Sph.Host.Vulkan
             return Path.Combine(root, "rill", "spirv");
         }
 
-        public string PathOf(string shaderName) => Path.Combine(ShaderDirectory, shaderName + ".compute");
+        /// <summary>Shaders are found by file name anywhere under ShaderDirectory, as Unity finds assets by name.</summary>
+        public string PathOf(string shaderName)
+        {
+            string[] found = Directory.GetFiles(ShaderDirectory, shaderName + ".compute", SearchOption.AllDirectories);
+            if (found.Length > 1)
+                throw new InvalidOperationException($"compute shader '{shaderName}' is ambiguous: {string.Join(", ", found)}");
+            return found.Length == 1 ? found[0] : Path.Combine(ShaderDirectory, shaderName + ".compute");
+        }
 
         public static IReadOnlyList<KernelDeclaration> ParseKernels(string source)
             => KernelPragma.Matches(source)
