@@ -5,7 +5,7 @@ using System.Runtime.InteropServices;
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// The cbuffer FluidConstants of Shaders/FluidConstants.hlsl, field for field.
+    /// The cbuffer FluidConstants of Shaders/Common/FluidConstants.hlsl, field for field.
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public struct FluidConstants
@@ -42,11 +42,22 @@ namespace Rill.Sph.Core
         public float CourantNumber;
         public float SoundSpeed;
         public float ViscousTimeLimit;
+        public uint AdaptiveStep;
+
+        public float SplineScale;
+        public float SplineGradientScale;
+        public float InvSmoothingRadius;
+        public float ParticleVolume;
+
+        public float KinematicViscosity;
         public float Padding0;
+        public float Padding1;
+        public float Padding2;
 
         public static FluidConstants Create(FluidSettings settings, Box container, CellGrid grid, int particleCount)
         {
             var kernels = new SmoothingKernels(settings.SmoothingRadius);
+            var spline = new CubicSpline(settings.SmoothingRadius);
             return new FluidConstants
             {
                 BoxMin = new Vector4(container.Min, 0),
@@ -75,6 +86,12 @@ namespace Rill.Sph.Core
                 CourantNumber = settings.CourantNumber,
                 SoundSpeed = settings.SoundSpeed,
                 ViscousTimeLimit = (float)Math.Min(settings.ViscousTimeLimit, float.MaxValue),
+                AdaptiveStep = settings.AdaptiveTimeStep ? 1u : 0u,
+                SplineScale = (float)spline.K,
+                SplineGradientScale = (float)spline.L,
+                InvSmoothingRadius = 1f / settings.SmoothingRadius,
+                ParticleVolume = settings.ParticleSpacing * settings.ParticleSpacing * settings.ParticleSpacing,
+                KinematicViscosity = settings.Viscosity / settings.RestDensity,
             };
         }
     }

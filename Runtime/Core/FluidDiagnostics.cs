@@ -8,6 +8,13 @@ namespace Rill.Sph.Core
         public int Particles;
         /// <summary>Mean and largest |rho / rho0 - 1| over the particles.</summary>
         public double MeanDensityError, MaxDensityError;
+        /// <summary>
+        /// Mean and largest compression max(rho / rho0 - 1, 0), as SPlisHSPlasH measures density error: a
+        /// particle at a free surface has a cut-off kernel and a low density, which is no error.
+        /// </summary>
+        public double MeanCompression, MaxCompression;
+        /// <summary>Particles the safety clamp caught since the start: a boundary that works has none.</summary>
+        public long Penetrations;
         public double MaxSpeed;
         public double KineticEnergy;
         public Double3 Momentum;
@@ -20,8 +27,8 @@ namespace Rill.Sph.Core
         public static FluidDiagnostics Measure(ParticleState state, FluidSettings settings, Box container)
         {
             double m = settings.ParticleMass;
-            var d = new FluidDiagnostics { Particles = state.Count };
-            double densityErrorSum = 0, kinetic = 0, magnitudes = 0;
+            var d = new FluidDiagnostics { Particles = state.Count, Penetrations = state.Penetrations };
+            double densityErrorSum = 0, compressionSum = 0, kinetic = 0, magnitudes = 0;
             Double3 momentum = Double3.Zero, moment = Double3.Zero;
             int finite = 0;
             for (int i = 0; i < state.Count; i++)
@@ -41,6 +48,9 @@ namespace Rill.Sph.Core
                 double error = Math.Abs(rho / settings.RestDensity - 1.0);
                 densityErrorSum += error;
                 d.MaxDensityError = Math.Max(d.MaxDensityError, error);
+                double compression = Math.Max(rho / settings.RestDensity - 1.0, 0.0);
+                compressionSum += compression;
+                d.MaxCompression = Math.Max(d.MaxCompression, compression);
                 double speed = v.Length;
                 d.MaxSpeed = Math.Max(d.MaxSpeed, speed);
                 kinetic += 0.5 * m * speed * speed;
@@ -49,6 +59,7 @@ namespace Rill.Sph.Core
                 moment += x;
             }
             d.MeanDensityError = finite > 0 ? densityErrorSum / finite : 0;
+            d.MeanCompression = finite > 0 ? compressionSum / finite : 0;
             d.KineticEnergy = kinetic;
             d.Momentum = momentum;
             d.MomentumMagnitudeSum = magnitudes;

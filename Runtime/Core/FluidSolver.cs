@@ -5,28 +5,28 @@ using System.Numerics;
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// The step pipeline of Müller, Charypar &amp; Gross 2003 on a compute device. Each substep:
-    /// the particles into cell order (SpatialSort), density, forces, with AdaptiveTimeStep the
-    /// choice of dt, then integrate and collide. The particle state stays in the order of the
-    /// last sort; Ids says which particle is where.
+    /// The scheduler of a substep on a compute device: the particles into cell order (SpatialSort),
+    /// then the pressure method's passes around the shared ones (non-pressure forces, the clock, the
+    /// integrator with its counted safety clamp). The method is Settings.Method (Documentation~/methods.md).
+    /// The particle state stays in the order of the last sort; Ids says which particle is where.
     /// </summary>
     public sealed class FluidSolver : IDisposable
     {
         const int Float4 = 16;
 
         readonly IComputeDevice device;
-        readonly IComputeShader density, forces, integrate;
-        readonly int densityKernel, pressureKernel, viscousKernel, integrateKernel, adaptiveIntegrateKernel;
         readonly List<IComputeBuffer> owned = new List<IComputeBuffer>();
         readonly ParticleBuffers particles;
+        readonly SubstepContext context;
 
         IComputeShader neighbourStats;
         IComputeBuffer neighbourCounts;
-        AdaptiveTimeStep adaptive;
+        PressureSolver method;
         double fixedStepTime;
         SpatialSort spatialSort;
         FluidSettings settings;
         CellGrid grid;
+        long densityIterations, divergenceIterations, iteratedSubsteps, solvesAtLimit;
         bool disposed;
 
         public FluidSolver(IComputeDevice device, FluidScene scene)
@@ -43,15 +43,6 @@ namespace Rill.Sph.Core
             // A device can refuse a shader or a buffer halfway; nothing created so far may leak.
             try
             {
-                density = device.LoadShader("Density");
-                forces = device.LoadShader("Forces");
-                integrate = device.LoadShader("Integrate");
-                densityKernel = density.FindKernel("ComputeDensity");
-                pressureKernel = forces.FindKernel("ComputeForces");
-                viscousKernel = forces.FindKernel("ComputeViscousForces");
-                integrateKernel = integrate.FindKernel("Integrate");
-                adaptiveIntegrateKernel = integrate.FindKernel("IntegrateAdaptive");
-
                 particles = new ParticleBuffers
                 {
                     Count = n,
@@ -63,8 +54,13 @@ namespace Rill.Sph.Core
                     SortedIds = Create(ComputeBufferKind.Structured, n, sizeof(uint)),
                     Constants = Create(ComputeBufferKind.Constant, 1, System.Runtime.InteropServices.Marshal.SizeOf<FluidConstants>()),
                 };
-                Densities = Create(ComputeBufferKind.Structured, n, sizeof(float));
-                Forces = Create(ComputeBufferKind.Structured, n, Float4);
+                context = new SubstepContext(device, particles, owned)
+                {
+                    Densities = Create(ComputeBufferKind.Structured, n, sizeof(float)),
+                    Forces = Create(ComputeBufferKind.Structured, n, Float4),
+                    Penetrations = Create(ComputeBufferKind.Structured, 1, sizeof(uint)),
+                };
+                context.Integrator = new Integrator(context);
 
                 var positions = new Vector4[n];
                 var velocities = new Vector4[n];
@@ -80,6 +76,7 @@ namespace Rill.Sph.Core
                 Ids.SetData(ids);
 
                 WriteConstants();
+                CreateMethod();
                 CreateSpatialSort();
             }
             catch
@@ -93,23 +90,31 @@ namespace Rill.Sph.Core
         public Box Container { get; }
         public CellGrid Grid => grid;
         public FluidSettings Settings => settings.Clone();
+        public PressureMethod Method => settings.Method;
         public string DeviceName => device.Name;
         public long StepCount { get; private set; }
 
-        /// <summary>Seconds simulated so far. With AdaptiveTimeStep the GPU keeps the clock, so this waits for it.</summary>
-        public double SimulatedTime => fixedStepTime + (adaptive?.ReadClock().time ?? 0);
+        /// <summary>Seconds simulated so far. When the GPU keeps the clock, this waits for it.</summary>
+        public double SimulatedTime => fixedStepTime + (context?.Clock?.ReadClock().time ?? 0);
 
-        /// <summary>The shortest and longest adaptive substep so far (s); (0, 0) if the adaptive step never ran.</summary>
-        public (double shortest, double longest) AdaptiveStepRange => adaptive?.ReadRange() ?? (0, 0);
+        /// <summary>The shortest and longest clocked substep so far (s); (0, 0) if the clock never ran.</summary>
+        public (double shortest, double longest) AdaptiveStepRange => context?.Clock?.ReadRange() ?? (0, 0);
 
-        /// <summary>Particle state, in the cell order of the last substep (float4 xyz; w unused).</summary>
+        /// <summary>What the iterative method's solves did in the last substep (zeros for the explicit methods).</summary>
+        public SolverIterations LastIterations => method.LastIterations;
+
+        /// <summary>Mean iterations per substep of the constant-density and divergence-free solves, and how many solves stopped at MaxIterations.</summary>
+        public (double density, double divergence, long atLimit) MeanIterations => iteratedSubsteps == 0 ? (0, 0, 0)
+            : ((double)densityIterations / iteratedSubsteps, (double)divergenceIterations / iteratedSubsteps, solvesAtLimit);
+
+        /// <summary>Particle state, in the cell order of the last substep (float4 xyz; w is the method's own, e.g. Dfsph's pressure).</summary>
         public IComputeBuffer Positions => particles.Positions;
         public IComputeBuffer Velocities => particles.Velocities;
         /// <summary>The particle id in each slot of Positions and Velocities.</summary>
         public IComputeBuffer Ids => particles.Ids;
-        public IComputeBuffer Densities { get; }
-        /// <summary>Pressure plus viscosity force density of the last substep (N/m^3), gravity excluded.</summary>
-        public IComputeBuffer Forces { get; }
+        public IComputeBuffer Densities => context.Densities;
+        /// <summary>Force density of the forces the method computed in the last substep (N/m^3), gravity excluded.</summary>
+        public IComputeBuffer Forces => context.Forces;
         public IComputeBuffer CellStarts => spatialSort.CellStarts;
 
         /// <summary>Bytes of GPU memory this solver holds: per-particle buffers, and the tables that scale with the grid.</summary>
@@ -124,7 +129,7 @@ namespace Rill.Sph.Core
             }
         }
 
-        /// <summary>Replaces the settings; the particles stay. A new SmoothingRadius or Sort rebuilds the grid.</summary>
+        /// <summary>Replaces the settings; the particles stay. A new SmoothingRadius or Sort rebuilds the grid, a new Method its passes.</summary>
         public void ApplySettings(FluidSettings newSettings)
         {
             ThrowIfDisposed();
@@ -135,38 +140,60 @@ namespace Rill.Sph.Core
                 throw new FluidSettingsException(problems);
 
             bool regrid = newSettings.SmoothingRadius != settings.SmoothingRadius || newSettings.Sort != settings.Sort;
+            bool newMethod = newSettings.Method != settings.Method;
             settings = newSettings.Clone();
             grid = new CellGrid(Container, settings.SmoothingRadius);
             WriteConstants();
-            if (regrid)
+            if (newMethod)
             {
-                spatialSort.Dispose();
-                CreateSpatialSort();
+                method.Dispose();
+                CreateMethod();
             }
+            else
+            {
+                method.ApplySettings(settings);
+            }
+            if (regrid)
+                spatialSort.Dispose();
+            if (regrid || newMethod)
+                CreateSpatialSort();
         }
 
         public void Step(int substeps = 1)
         {
             ThrowIfDisposed();
-            int forcesKernel = settings.Viscosity > 0 ? viscousKernel : pressureKernel;
-            if (settings.AdaptiveTimeStep && adaptive == null)
-                adaptive = new AdaptiveTimeStep(device, particles, Densities, Forces, integrate, adaptiveIntegrateKernel);
+            bool clocked = method.UsesClock(settings);
+            if (clocked && context.Clock == null)
+            {
+                context.Clock = new StepClock(device, particles, context.Densities, context.Forces);
+                Bind();
+            }
             for (int s = 0; s < substeps; s++)
             {
                 spatialSort.Build();
-                density.Dispatch(densityKernel, Groups(density, densityKernel), 1, 1);
-                forces.Dispatch(forcesKernel, Groups(forces, forcesKernel), 1, 1);
-                if (settings.AdaptiveTimeStep)
-                {
-                    adaptive.Choose();
-                    integrate.Dispatch(adaptiveIntegrateKernel, Groups(integrate, adaptiveIntegrateKernel), 1, 1);
-                }
-                else
-                {
-                    integrate.Dispatch(integrateKernel, Groups(integrate, integrateKernel), 1, 1);
+                method.Substep(settings);
+                if (!clocked)
                     fixedStepTime += settings.TimeStep;
+                SolverIterations it = method.LastIterations;
+                if (settings.Method == PressureMethod.Dfsph)
+                {
+                    iteratedSubsteps++;
+                    densityIterations += it.Density;
+                    divergenceIterations += it.Divergence;
+                    if (it.HitLimit) solvesAtLimit++;
                 }
                 StepCount++;
+            }
+        }
+
+        /// <summary>Particles the safety clamp has caught since the start: each one a failure of the boundary.</summary>
+        public long Penetrations
+        {
+            get
+            {
+                var count = new uint[1];
+                context.Penetrations.GetData(count);
+                return count[0];
             }
         }
 
@@ -182,8 +209,9 @@ namespace Rill.Sph.Core
             Velocities.GetData(slots.Velocities);
             Densities.GetData(slots.Densities);
             Forces.GetData(slots.Forces);
+            method.ReadPressures(slots, settings);
 
-            var state = new ParticleState(n);
+            var state = new ParticleState(n) { Penetrations = Penetrations };
             for (int i = 0; i < n; i++)
             {
                 uint id = ids[i];
@@ -191,6 +219,7 @@ namespace Rill.Sph.Core
                 state.Velocities[id] = slots.Velocities[i];
                 state.Densities[id] = slots.Densities[i];
                 state.Forces[id] = slots.Forces[i];
+                state.Pressures[id] = slots.Pressures[i];
             }
             return state;
         }
@@ -215,7 +244,7 @@ namespace Rill.Sph.Core
             neighbourStats.SetBuffer(kernel, "NeighbourCounts", neighbourCounts);
 
             spatialSort.Build();
-            neighbourStats.Dispatch(kernel, Groups(neighbourStats, kernel), 1, 1);
+            neighbourStats.Dispatch(kernel, SubstepContext.GroupsFor(ParticleCount, neighbourStats, kernel), 1, 1);
 
             var slots = new NeighbourCount[ParticleCount];
             var ids = new uint[ParticleCount];
@@ -232,7 +261,8 @@ namespace Rill.Sph.Core
             if (disposed) return;
             disposed = true;
             spatialSort?.Dispose();
-            adaptive?.Dispose();
+            method?.Dispose();
+            context?.Clock?.Dispose();
             foreach (IComputeBuffer b in owned)
                 b.Dispose();
             owned.Clear();
@@ -241,38 +271,25 @@ namespace Rill.Sph.Core
         void WriteConstants()
             => particles.Constants.SetData(new[] { FluidConstants.Create(settings, Container, grid, ParticleCount) });
 
-        // Binds every buffer each kernel declares, by the name it declares it under.
+        void CreateMethod()
+        {
+            method = PressureSolver.Create(settings.Method, context, settings);
+            if (method.UsesClock(settings) && context.Clock == null)
+                context.Clock = new StepClock(device, particles, context.Densities, context.Forces);
+        }
+
         void CreateSpatialSort()
         {
             spatialSort = SpatialSort.Create(settings.Sort, device, particles, grid.CellCount);
+            Bind();
+        }
 
-            foreach (IComputeShader shader in new[] { density, forces, integrate })
-                shader.SetConstantBuffer("FluidConstants", particles.Constants);
-
-            density.SetBuffer(densityKernel, "CellStarts", CellStarts);
-            density.SetBuffer(densityKernel, "SortedPositions", particles.SortedPositions);
-            density.SetBuffer(densityKernel, "Densities", Densities);
-
-            foreach (int kernel in new[] { pressureKernel, viscousKernel })
-            {
-                forces.SetBuffer(kernel, "CellStarts", CellStarts);
-                forces.SetBuffer(kernel, "SortedPositions", particles.SortedPositions);
-                forces.SetBuffer(kernel, "SortedVelocities", particles.SortedVelocities);
-                forces.SetBuffer(kernel, "Densities", Densities);
-                forces.SetBuffer(kernel, "Forces", Forces);
-            }
-
-            foreach (int kernel in new[] { integrateKernel, adaptiveIntegrateKernel })
-            {
-                integrate.SetBuffer(kernel, "SortedPositions", particles.SortedPositions);
-                integrate.SetBuffer(kernel, "SortedVelocities", particles.SortedVelocities);
-                integrate.SetBuffer(kernel, "SortedIds", particles.SortedIds);
-                integrate.SetBuffer(kernel, "Densities", Densities);
-                integrate.SetBuffer(kernel, "Forces", Forces);
-                integrate.SetBuffer(kernel, "Positions", particles.Positions);
-                integrate.SetBuffer(kernel, "Velocities", particles.Velocities);
-                integrate.SetBuffer(kernel, "Ids", particles.Ids);
-            }
+        // Binds every buffer each kernel declares, by the name it declares it under.
+        void Bind()
+        {
+            context.CellStarts = spatialSort.CellStarts;
+            context.Integrator.Bind(context.Clock);
+            method.Bind();
         }
 
         IComputeBuffer Create(ComputeBufferKind kind, int count, int stride)
@@ -280,12 +297,6 @@ namespace Rill.Sph.Core
             IComputeBuffer buffer = device.CreateBuffer(kind, Math.Max(count, 1), stride);
             owned.Add(buffer);
             return buffer;
-        }
-
-        int Groups(IComputeShader shader, int kernel)
-        {
-            int size = shader.GetThreadGroupSizeX(kernel);
-            return Math.Max(1, (ParticleCount + size - 1) / size);
         }
 
         void ThrowIfDisposed()

@@ -12,6 +12,10 @@ namespace Rill.Sph.Core
         public readonly Vector4[] Velocities;
         public readonly float[] Densities;
         public readonly Vector4[] Forces;
+        /// <summary>Pressure (Pa) as the method defines it: k (rho - rho0), Tait, or Dfsph's K rho^2 / rho0.</summary>
+        public readonly float[] Pressures;
+        /// <summary>Particles the safety clamp had caught when this state was read, since the start.</summary>
+        public long Penetrations;
 
         public ParticleState(int count)
         {
@@ -19,6 +23,7 @@ namespace Rill.Sph.Core
             Velocities = new Vector4[count];
             Densities = new float[count];
             Forces = new Vector4[count];
+            Pressures = new float[count];
         }
 
         public int Count => Positions.Length;

@@ -36,9 +36,19 @@ cbuffer FluidConstants
     float CellWidth;            // cell side along x, CellSize / CellGrid.RowSubdivisions
 
     float CourantNumber;        // lambda of the adaptive time step
-    float SoundSpeed;           // sqrt(k): the equation of state's dp/drho
+    float SoundSpeed;           // the method's speed of sound: sqrt(k), Wcsph's c, 0 for Dfsph
     float ViscousTimeLimit;     // 0.125 h^2 rho0 / mu (a large number when mu = 0)
+    uint  AdaptiveStep;         // 1: TimeStep.compute chooses dt; 0: dt = TimeStep
+
+    float SplineScale;          // 8 / (pi h^3), the cubic spline's W(0)
+    float SplineGradientScale;  // 48 / (pi h^3)
+    float InvSmoothingRadius;   // 1 / h
+    float ParticleVolume;       // V = m / rho0 = spacing^3
+
+    float KinematicViscosity;   // nu = mu / rho0
     float Padding0;             // keeps the block a multiple of 16 bytes
+    float Padding1;
+    float Padding2;
 };
 
 #endif

@@ -98,7 +98,8 @@ namespace Rill.Sph.Host.Cli
 
         static void ReadSettings(Reader reader, JsonElement e, FluidSettings s)
         {
-            reader.Object(e, "settings", "particleSpacing", "smoothingRadius", "restDensity", "stiffness", "viscosity", "timeStep", "restitution", "gravity", "sort", "adaptiveTimeStep", "courantNumber");
+            reader.Object(e, "settings", "method", "particleSpacing", "smoothingRadius", "restDensity", "stiffness", "viscosity", "timeStep", "restitution",
+                "gravity", "sort", "adaptiveTimeStep", "courantNumber", "dfsph", "wcsph");
             foreach (JsonProperty p in e.EnumerateObject())
             {
                 string field = "settings." + p.Name;
@@ -114,12 +115,44 @@ namespace Rill.Sph.Host.Cli
                     case "gravity": s.Gravity = reader.Vector(p.Value, field); break;
                     case "adaptiveTimeStep": s.AdaptiveTimeStep = reader.Bool(p.Value, field); break;
                     case "courantNumber": s.CourantNumber = (float)reader.Number(p.Value, field); break;
+                    case "method":
+                        string method = reader.String(p.Value, field);
+                        if (method == "dfsph") s.Method = PressureMethod.Dfsph;
+                        else if (method == "wcsph") s.Method = PressureMethod.Wcsph;
+                        else if (method == "muller2003") s.Method = PressureMethod.Muller2003;
+                        else throw new UsageException($"{reader.Where}: '{field}' = '{method}': must be \"dfsph\", \"wcsph\" or \"muller2003\"");
+                        break;
+                    case "dfsph": ReadDfsph(reader, p.Value, s.Dfsph); break;
+                    case "wcsph":
+                        reader.Object(p.Value, field, "soundSpeed");
+                        if (p.Value.TryGetProperty("soundSpeed", out JsonElement c)) s.Wcsph.SoundSpeed = (float)reader.Number(c, field + ".soundSpeed");
+                        break;
                     case "sort":
                         string sort = reader.String(p.Value, field);
                         if (sort == "counting") s.Sort = NeighbourSort.Counting;
                         else if (sort == "bitonic") s.Sort = NeighbourSort.Bitonic;
                         else throw new UsageException($"{reader.Where}: '{field}' = '{sort}': must be \"counting\" or \"bitonic\"");
                         break;
+                }
+            }
+        }
+
+        static void ReadDfsph(Reader reader, JsonElement e, DfsphSettings d)
+        {
+            reader.Object(e, "settings.dfsph", "maxDensityError", "maxDivergenceError", "minDensityIterations", "minDivergenceIterations",
+                "maxIterations", "divergenceSolve", "warmStart");
+            foreach (JsonProperty p in e.EnumerateObject())
+            {
+                string field = "settings.dfsph." + p.Name;
+                switch (p.Name)
+                {
+                    case "maxDensityError": d.MaxDensityError = (float)reader.Number(p.Value, field); break;
+                    case "maxDivergenceError": d.MaxDivergenceError = (float)reader.Number(p.Value, field); break;
+                    case "minDensityIterations": d.MinDensityIterations = (int)reader.UInt(p.Value, field); break;
+                    case "minDivergenceIterations": d.MinDivergenceIterations = (int)reader.UInt(p.Value, field); break;
+                    case "maxIterations": d.MaxIterations = (int)Math.Min(reader.UInt(p.Value, field), int.MaxValue); break;
+                    case "divergenceSolve": d.DivergenceSolve = reader.Bool(p.Value, field); break;
+                    case "warmStart": d.WarmStart = (float)reader.Number(p.Value, field); break;
                 }
             }
         }

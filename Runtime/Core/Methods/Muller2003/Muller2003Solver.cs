@@ -1,0 +1,61 @@
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// Müller, Charypar &amp; Gross 2003, unchanged from 0.1: Shaders/Methods/Muller2003/Density.compute
+    /// and Forces.compute, then symplectic Euler. The walls only clamp.
+    /// </summary>
+    public sealed class Muller2003Solver : PressureSolver
+    {
+        readonly IComputeShader density, forces;
+        readonly int densityKernel, pressureKernel, viscousKernel;
+
+        public Muller2003Solver(SubstepContext context) : base(context)
+        {
+            density = context.Device.LoadShader("Density");
+            forces = context.Device.LoadShader("Forces");
+            densityKernel = density.FindKernel("ComputeDensity");
+            pressureKernel = forces.FindKernel("ComputeForces");
+            viscousKernel = forces.FindKernel("ComputeViscousForces");
+        }
+
+        public override bool UsesClock(FluidSettings settings) => settings.AdaptiveTimeStep;
+
+        public override void Bind()
+        {
+            ParticleBuffers p = Context.Particles;
+            density.SetConstantBuffer("FluidConstants", p.Constants);
+            forces.SetConstantBuffer("FluidConstants", p.Constants);
+            Context.BindNeighbourPass(density, densityKernel);
+            density.SetBuffer(densityKernel, "Densities", Context.Densities);
+            foreach (int kernel in new[] { pressureKernel, viscousKernel })
+            {
+                Context.BindNeighbourPass(forces, kernel);
+                forces.SetBuffer(kernel, "SortedVelocities", p.SortedVelocities);
+                forces.SetBuffer(kernel, "Densities", Context.Densities);
+                forces.SetBuffer(kernel, "Forces", Context.Forces);
+            }
+        }
+
+        public override void Substep(FluidSettings settings)
+        {
+            int forcesKernel = settings.Viscosity > 0 ? viscousKernel : pressureKernel;
+            density.Dispatch(densityKernel, Context.Groups(density, densityKernel), 1, 1);
+            forces.Dispatch(forcesKernel, Context.Groups(forces, forcesKernel), 1, 1);
+            if (settings.AdaptiveTimeStep)
+            {
+                Context.Clock.Choose();
+                Context.Integrator.IntegrateClocked();
+            }
+            else
+            {
+                Context.Integrator.IntegrateFixed();
+            }
+        }
+
+        public override void ReadPressures(ParticleState slots, FluidSettings settings)
+        {
+            for (int i = 0; i < slots.Count; i++)
+                slots.Pressures[i] = settings.Stiffness * (slots.Densities[i] - settings.RestDensity);
+        }
+    }
+}

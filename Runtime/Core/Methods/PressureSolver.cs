@@ -1,0 +1,54 @@
+using System;
+
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// One pressure method's passes. FluidSolver sorts the particles into cell order, then calls
+    /// Substep, which runs the method's passes and the shared ones (non-pressure forces, the clock,
+    /// the integrator) in the order the method needs. A method holds only its own per-particle data.
+    /// </summary>
+    public abstract class PressureSolver : IDisposable
+    {
+        protected readonly SubstepContext Context;
+
+        protected PressureSolver(SubstepContext context) => Context = context;
+
+        /// <summary>Whether the substep's dt comes from the clock on the GPU (else it is TimeStep, kept on the CPU).</summary>
+        public abstract bool UsesClock(FluidSettings settings);
+
+        /// <summary>(Re)binds every buffer the method's kernels declare; called again when the grid is rebuilt.</summary>
+        public abstract void Bind();
+
+        /// <summary>New settings of the same method: rewrite the method's constants.</summary>
+        public virtual void ApplySettings(FluidSettings settings) { }
+
+        /// <summary>One substep after the sort.</summary>
+        public abstract void Substep(FluidSettings settings);
+
+        /// <summary>Pressure (Pa) per sorted slot, from what ReadState read back.</summary>
+        public abstract void ReadPressures(ParticleState slots, FluidSettings settings);
+
+        /// <summary>Solver iterations of the last substep, for methods that iterate.</summary>
+        public virtual SolverIterations LastIterations => default;
+
+        public virtual void Dispose() { }
+
+        public static PressureSolver Create(PressureMethod method, SubstepContext context, FluidSettings settings) => method switch
+        {
+            PressureMethod.Muller2003 => new Muller2003Solver(context),
+            PressureMethod.Wcsph => new WcsphSolver(context, settings),
+            PressureMethod.Dfsph => new DfsphSolver(context, settings),
+            _ => throw new ArgumentOutOfRangeException(nameof(method), method, "Dfsph, Wcsph or Muller2003"),
+        };
+    }
+
+    /// <summary>What an iterative method's two solves did in one substep.</summary>
+    public struct SolverIterations
+    {
+        public int Divergence, Density;
+        /// <summary>The final mean errors: dt times the mean compression rate, and the mean compression.</summary>
+        public float DivergenceError, DensityError;
+        /// <summary>True when a solve stopped at MaxIterations instead of its error bound.</summary>
+        public bool HitLimit;
+    }
+}

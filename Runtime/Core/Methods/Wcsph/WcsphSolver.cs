@@ -1,0 +1,59 @@
+using System.Runtime.InteropServices;
+
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// Becker &amp; Teschner 2007 (Shaders/Methods/Wcsph/Wcsph.compute): density with the walls' kernel
+    /// integrals, Tait pressure clamped at zero, the symmetric pressure force and Morris viscosity in one
+    /// pass, then the clock (c = Wcsph.SoundSpeed) and symplectic Euler.
+    /// </summary>
+    public sealed class WcsphSolver : PressureSolver
+    {
+        readonly IComputeShader shader;
+        readonly int densityKernel, pressureKernel, viscousKernel;
+        readonly IComputeBuffer constants, pressures, boundaryTerms;
+
+        public WcsphSolver(SubstepContext context, FluidSettings settings) : base(context)
+        {
+            shader = context.Device.LoadShader("Wcsph");
+            densityKernel = shader.FindKernel("ComputeDensity");
+            pressureKernel = shader.FindKernel("ComputeForces");
+            viscousKernel = shader.FindKernel("ComputeViscousForces");
+            constants = context.Create(ComputeBufferKind.Constant, 1, Marshal.SizeOf<WcsphConstants>());
+            pressures = context.Create(ComputeBufferKind.Structured, context.ParticleCount, sizeof(float));
+            boundaryTerms = context.Create(ComputeBufferKind.Structured, context.ParticleCount, 16);
+            ApplySettings(settings);
+        }
+
+        public override bool UsesClock(FluidSettings settings) => true;
+
+        public override void ApplySettings(FluidSettings settings) => constants.SetData(new[] { WcsphConstants.Create(settings) });
+
+        public override void Bind()
+        {
+            ParticleBuffers p = Context.Particles;
+            shader.SetConstantBuffer("FluidConstants", p.Constants);
+            shader.SetConstantBuffer("WcsphConstants", constants);
+            foreach (int kernel in new[] { densityKernel, pressureKernel, viscousKernel })
+            {
+                Context.BindNeighbourPass(shader, kernel);
+                shader.SetBuffer(kernel, "SortedVelocities", p.SortedVelocities);
+                shader.SetBuffer(kernel, "Densities", Context.Densities);
+                shader.SetBuffer(kernel, "Pressures", pressures);
+                shader.SetBuffer(kernel, "BoundaryTerms", boundaryTerms);
+                shader.SetBuffer(kernel, "Forces", Context.Forces);
+            }
+        }
+
+        public override void Substep(FluidSettings settings)
+        {
+            int forcesKernel = settings.Viscosity > 0 ? viscousKernel : pressureKernel;
+            shader.Dispatch(densityKernel, Context.Groups(shader, densityKernel), 1, 1);
+            shader.Dispatch(forcesKernel, Context.Groups(shader, forcesKernel), 1, 1);
+            Context.Clock.Choose();
+            Context.Integrator.IntegrateClocked();
+        }
+
+        public override void ReadPressures(ParticleState slots, FluidSettings settings) => pressures.GetData(slots.Pressures);
+    }
+}

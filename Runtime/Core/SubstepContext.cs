@@ -1,0 +1,63 @@
+using System;
+using System.Collections.Generic;
+
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// What every pressure method shares within a substep: the device, the particle buffers in cell
+    /// order, densities, force densities, the penetration counter, the clock and the integrator.
+    /// FluidSolver owns all of it; a method only schedules its passes around it.
+    /// </summary>
+    public sealed class SubstepContext
+    {
+        readonly List<IComputeBuffer> owned;
+
+        internal SubstepContext(IComputeDevice device, ParticleBuffers particles, List<IComputeBuffer> owned)
+        {
+            Device = device;
+            Particles = particles;
+            this.owned = owned;
+        }
+
+        public IComputeDevice Device { get; }
+        public ParticleBuffers Particles { get; }
+        public int ParticleCount => Particles.Count;
+
+        /// <summary>rho of every particle at the start of the substep (kg/m^3).</summary>
+        public IComputeBuffer Densities { get; internal set; }
+
+        /// <summary>Force density f of the forces the method computed (N/m^3), gravity excluded: the integrator uses a = f / rho + g.</summary>
+        public IComputeBuffer Forces { get; internal set; }
+
+        /// <summary>[0]: particles the safety clamp caught since the start.</summary>
+        public IComputeBuffer Penetrations { get; internal set; }
+
+        public IComputeBuffer CellStarts { get; internal set; }
+        public StepClock Clock { get; internal set; }
+        public Integrator Integrator { get; internal set; }
+
+        /// <summary>A buffer released with the solver.</summary>
+        public IComputeBuffer Create(ComputeBufferKind kind, int count, int stride)
+        {
+            IComputeBuffer buffer = Device.CreateBuffer(kind, Math.Max(count, 1), stride);
+            owned.Add(buffer);
+            return buffer;
+        }
+
+        /// <summary>Thread groups for one thread per particle.</summary>
+        public int Groups(IComputeShader shader, int kernel) => GroupsFor(ParticleCount, shader, kernel);
+
+        public static int GroupsFor(int threads, IComputeShader shader, int kernel)
+        {
+            int size = shader.GetThreadGroupSizeX(kernel);
+            return Math.Max(1, (threads + size - 1) / size);
+        }
+
+        /// <summary>Binds what every neighbour pass reads: the constants, the cell table and the sorted positions.</summary>
+        public void BindNeighbourPass(IComputeShader shader, int kernel)
+        {
+            shader.SetBuffer(kernel, "CellStarts", CellStarts);
+            shader.SetBuffer(kernel, "SortedPositions", Particles.SortedPositions);
+        }
+    }
+}
