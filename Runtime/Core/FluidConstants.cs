@@ -50,9 +50,9 @@ namespace Rill.Sph.Core
         public float ParticleVolume;
 
         public float KinematicViscosity;
+        public float WallOffset;
         public float Padding0;
         public float Padding1;
-        public float Padding2;
 
         public static FluidConstants Create(FluidSettings settings, Box container, CellGrid grid, int particleCount)
         {
@@ -92,6 +92,7 @@ namespace Rill.Sph.Core
                 InvSmoothingRadius = 1f / settings.SmoothingRadius,
                 ParticleVolume = settings.ParticleSpacing * settings.ParticleSpacing * settings.ParticleSpacing,
                 KinematicViscosity = settings.Viscosity / settings.RestDensity,
+                WallOffset = (float)ContainerWalls.WallOffset(settings.ParticleSpacing, settings.SmoothingRadius),
             };
         }
     }

@@ -13,8 +13,10 @@ namespace Rill.Sph.Core
         /// particle at a free surface has a cut-off kernel and a low density, which is no error.
         /// </summary>
         public double MeanCompression, MaxCompression;
-        /// <summary>Particles the safety clamp caught since the start: a boundary that works has none.</summary>
+        /// <summary>Particles of the fluid body the safety clamp caught since the start: a boundary that works has none.</summary>
         public long Penetrations;
+        /// <summary>Spray particles (below 0.9 rho0) the clamp caught since the start: their collisions with the walls.</summary>
+        public long SprayContacts;
         public double MaxSpeed;
         public double KineticEnergy;
         public Double3 Momentum;
@@ -27,7 +29,7 @@ namespace Rill.Sph.Core
         public static FluidDiagnostics Measure(ParticleState state, FluidSettings settings, Box container)
         {
             double m = settings.ParticleMass;
-            var d = new FluidDiagnostics { Particles = state.Count, Penetrations = state.Penetrations };
+            var d = new FluidDiagnostics { Particles = state.Count, Penetrations = state.Penetrations, SprayContacts = state.SprayContacts };
             double densityErrorSum = 0, compressionSum = 0, kinetic = 0, magnitudes = 0;
             Double3 momentum = Double3.Zero, moment = Double3.Zero;
             int finite = 0;

@@ -88,6 +88,26 @@ namespace Rill.Sph.Core
 
         public float ParticleMass => RestDensity * ParticleSpacing * ParticleSpacing * ParticleSpacing;
 
+        /// <summary>Water with the default method, Dfsph: the defaults of every field.</summary>
+        public static FluidSettings Water() => new FluidSettings();
+
+        /// <summary>Dfsph with 10 Pa s, ten thousand times water's viscosity: the slow, thick look of Rill 0.1.</summary>
+        public static FluidSettings Honey() => new FluidSettings { Viscosity = 10f };
+
+        /// <summary>
+        /// The defaults of Rill 0.1 and the seed dissertation: Müller et al. 2003 with k = 300, mu = 10 Pa s and a
+        /// fixed 0.4 ms step at h = 1.7 spacing, to reproduce the seed's results.
+        /// </summary>
+        public static FluidSettings Seed2003() => new FluidSettings
+        {
+            Method = PressureMethod.Muller2003,
+            SmoothingRadius = 0.034f,
+            Stiffness = 300f,
+            Viscosity = 10f,
+            TimeStep = 4e-4f,
+            AdaptiveTimeStep = false,
+        };
+
         public FluidSettings Clone()
         {
             var copy = (FluidSettings)MemberwiseClone();
@@ -105,8 +125,7 @@ namespace Rill.Sph.Core
             Positive(problems, nameof(RestDensity), RestDensity);
             if (!Enum.IsDefined(typeof(PressureMethod), Method))
                 problems.Add(new SettingsProblem(nameof(Method), Method.ToString(), "Dfsph, Wcsph or Muller2003"));
-            if (Method == PressureMethod.Muller2003)
-                Positive(problems, nameof(Stiffness), Stiffness);
+            Positive(problems, nameof(Stiffness), Stiffness);
             if (Method == PressureMethod.Dfsph)
                 (Dfsph ?? new DfsphSettings()).Validate(problems);
             if (Method == PressureMethod.Wcsph)

@@ -58,7 +58,7 @@ namespace Rill.Sph.Core
                 {
                     Densities = Create(ComputeBufferKind.Structured, n, sizeof(float)),
                     Forces = Create(ComputeBufferKind.Structured, n, Float4),
-                    Penetrations = Create(ComputeBufferKind.Structured, 1, sizeof(uint)),
+                    Penetrations = Create(ComputeBufferKind.Structured, 2, sizeof(uint)),
                 };
                 context.Integrator = new Integrator(context);
 
@@ -186,14 +186,18 @@ namespace Rill.Sph.Core
             }
         }
 
-        /// <summary>Particles the safety clamp has caught since the start: each one a failure of the boundary.</summary>
-        public long Penetrations
+        /// <summary>
+        /// Since the start, the particles of the fluid body (rho at least 0.9 rho0) that the safety clamp caught,
+        /// each one a failure of the boundary to hold it by pressure; and the spray particles it caught, for which
+        /// the clamp is the collision with the wall (no pressure acts on a particle with too few neighbours).
+        /// </summary>
+        public (long penetrations, long sprayContacts) ClampCatches
         {
             get
             {
-                var count = new uint[1];
+                var count = new uint[2];
                 context.Penetrations.GetData(count);
-                return count[0];
+                return (count[0], count[1]);
             }
         }
 
@@ -211,7 +215,8 @@ namespace Rill.Sph.Core
             Forces.GetData(slots.Forces);
             method.ReadPressures(slots, settings);
 
-            var state = new ParticleState(n) { Penetrations = Penetrations };
+            var (penetrations, contacts) = ClampCatches;
+            var state = new ParticleState(n) { Penetrations = penetrations, SprayContacts = contacts };
             for (int i = 0; i < n; i++)
             {
                 uint id = ids[i];

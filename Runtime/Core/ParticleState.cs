@@ -14,8 +14,10 @@ namespace Rill.Sph.Core
         public readonly Vector4[] Forces;
         /// <summary>Pressure (Pa) as the method defines it: k (rho - rho0), Tait, or Dfsph's K rho^2 / rho0.</summary>
         public readonly float[] Pressures;
-        /// <summary>Particles the safety clamp had caught when this state was read, since the start.</summary>
+        /// <summary>Since the start: particles of the fluid body the safety clamp had caught (FluidSolver.ClampCatches).</summary>
         public long Penetrations;
+        /// <summary>Since the start: spray particles the clamp had caught, where it is their collision with the wall.</summary>
+        public long SprayContacts;
 
         public ParticleState(int count)
         {

@@ -29,7 +29,7 @@ namespace Rill.Sph.Core
         /// <summary>Force density f of the forces the method computed (N/m^3), gravity excluded: the integrator uses a = f / rho + g.</summary>
         public IComputeBuffer Forces { get; internal set; }
 
-        /// <summary>[0]: particles the safety clamp caught since the start.</summary>
+        /// <summary>Since the start: [0] particles of the fluid body the safety clamp caught, [1] spray particles it caught.</summary>
         public IComputeBuffer Penetrations { get; internal set; }
 
         public IComputeBuffer CellStarts { get; internal set; }

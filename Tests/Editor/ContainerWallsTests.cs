@@ -76,7 +76,7 @@ namespace Rill.Sph.Tests
         [Test]
         public void FarFromEveryFaceTheWallsAddNothing()
         {
-            var (gamma, gradient) = ContainerWalls.Sum(new Double3(0.5, 0.5, 0.5), Unit, H);
+            var (gamma, gradient) = ContainerWalls.Sample(new Double3(0.5, 0.5, 0.5), Unit, H, 0);
             Assert.That(gamma, Is.EqualTo(0.0));
             Assert.That(gradient.Length, Is.EqualTo(0.0));
         }
@@ -85,7 +85,7 @@ namespace Rill.Sph.Tests
         [TestCase(0.7)]
         public void TheGradientPointsIntoTheNearestFace(double s)
         {
-            var (gamma, gradient) = ContainerWalls.Sum(new Double3(0.5, 1 - s * H, 0.5), Unit, H);
+            var (gamma, gradient) = ContainerWalls.Sample(new Double3(0.5, 1 - s * H, 0.5), Unit, H, 0);
             Assert.That(gamma, Is.EqualTo(ContainerWalls.VolumeFraction(s)).Within(1e-12));
             Assert.That(gradient.Y, Is.EqualTo(ContainerWalls.PlaneIntegral(s) / H).Within(1e-9 / H));
             Assert.That(gradient.Y, Is.GreaterThan(0));
@@ -100,39 +100,54 @@ namespace Rill.Sph.Tests
         public void TheGradientIsTheSlopeOfTheVolumeFractionAtEdgesAndCorners(double x, double y, double z)
         {
             var p = new Double3(x, y, z);
-            Double3 gradient = ContainerWalls.Sum(p, Unit, H).Gradient;
+            Double3 gradient = ContainerWalls.Sample(p, Unit, H, 0.1 * H).Gradient;
             double delta = 1e-6 * H;
             for (int axis = 0; axis < 3; axis++)
             {
                 var e = new Double3(axis == 0 ? delta : 0, axis == 1 ? delta : 0, axis == 2 ? delta : 0);
-                double slope = (ContainerWalls.Sum(p + e, Unit, H).VolumeFraction - ContainerWalls.Sum(p - e, Unit, H).VolumeFraction) / (2 * delta);
+                double slope = (ContainerWalls.Sample(p + e, Unit, H, 0.1 * H).VolumeFraction - ContainerWalls.Sample(p - e, Unit, H, 0.1 * H).VolumeFraction) / (2 * delta);
                 Assert.That(gradient[axis], Is.EqualTo(slope).Within(1e-6 / H), $"axis {axis}");
             }
         }
 
-        [TestCase(1, 0.0)]
-        [TestCase(2, 0.0)]
-        [TestCase(0, 0.038)]
-        public void ALatticeBesideAWallHasRestDensityBeyondItsFirstLayer(int layer, double excess)
+        [TestCase(0, 2.0)]
+        [TestCase(1, 2.0)]
+        [TestCase(2, 2.0)]
+        [TestCase(0, 1.7)]
+        public void ALatticeBesideAWallHasRestDensityWithTheWallOffset(int layer, double ratio)
         {
             // A cubic lattice at spacing s filling y > 0, its first layer s/2 from the wall (as ParticleLattice
-            // fills a block against a wall), h = 2 s: the particles plus the wall's volume fraction fill the
-            // support of a particle in the second and third layers to 0.2 %. The first layer reads 3.8 % too
-            // dense: the lattice layer that would continue into the wall, at distance s, weighs 0.150, while the
-            // half-space beyond s/2 holds Gamma(1/4) = 0.188. At h = 2 s the lattice samples the kernel too
-            // coarsely for the two to agree; such a layer rests at 0.58 s from the wall (methods.md, "Boundaries").
-            const double s = H / 2;
+            // fills a block against a wall). Without the offset the first layer reads 3.8 % too dense at h = 2 s:
+            // the lattice layer that would continue into the wall weighs 0.150, the half-space beyond s/2 holds
+            // Gamma(1/4) = 0.188 (methods.md, "Boundaries"). WallOffset moves the plane out until it reads 1.
+            double s = H / ratio;
+            double offset = ContainerWalls.WallOffset(s, H);
             var box = new Box(new Vector3(-1, 0, -1), new Vector3(1, 1, 1));
             var x = new Double3(0.5 * s, (layer + 0.5) * s, 0.5 * s);
-            double sum = ContainerWalls.Sum(x, box, H).VolumeFraction;
-            for (int i = -4; i <= 4; i++)
-            for (int j = 0; j <= layer + 4; j++)
-            for (int k = -4; k <= 4; k++)
+            double walls = ContainerWalls.Sample(x, box, H, offset).VolumeFraction;
+            double fluid = 0;
+            for (int i = -5; i <= 5; i++)
+            for (int j = 0; j <= layer + 5; j++)
+            for (int k = -5; k <= 5; k++)
             {
                 var xj = new Double3((i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s);
-                sum += s * s * s * Kernel.W((x - xj).Length);
+                fluid += s * s * s * Kernel.W((x - xj).Length);
             }
-            Assert.That(sum, Is.EqualTo(1.0 + excess).Within(layer == 0 ? 0.001 : 0.01));
+            Assert.That(offset, Is.GreaterThan(0).And.LessThan(0.5 * H));
+            Assert.That(fluid + walls, Is.EqualTo(1.0).Within(layer == 0 ? 1e-6 : 0.01), $"layer {layer}, offset {offset / s:0.###} s");
+            if (layer == 0)
+                Assert.That(fluid + ContainerWalls.Sample(x, box, H, 0).VolumeFraction, Is.GreaterThan(1.01), "without the offset the first layer is compressed");
+        }
+
+        [Test]
+        public void WhereTwoWallsMeetTheirVolumesAreTheUnionNotTheSum()
+        {
+            // On the line where two perpendicular walls meet, a quarter of the support is fluid side for any
+            // radial kernel; so 3/4 is inside the walls, where a sum would give 1/2 + 1/2.
+            var (gamma, _) = ContainerWalls.Sample(new Double3(0.5, 0, 0), new Box(new Vector3(-1, 0, 0), new Vector3(1, 1, 1)), H, 0);
+            Assert.That(gamma, Is.EqualTo(0.75).Within(1e-12));
+            var (corner, _) = ContainerWalls.Sample(Double3.Zero, new Box(Vector3.Zero, Vector3.One), H, 0);
+            Assert.That(corner, Is.EqualTo(1 - 0.125).Within(1e-12));
         }
     }
 }

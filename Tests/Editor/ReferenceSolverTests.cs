@@ -12,7 +12,7 @@ namespace Rill.Sph.Tests
         {
             // A 9^3 block; the centre particle has its whole support inside the fluid. With h = 2 s
             // the poly6 sum over a cubic lattice is within 1% of 1 / s^3.
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Jitter = 0 };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Jitter = 0, Settings = FluidSettings.Seed2003() };
             scene.Settings.ParticleSpacing = 0.02f;
             scene.Settings.SmoothingRadius = 0.04f;
             scene.Settings.Gravity = Vector3.Zero;
@@ -27,7 +27,7 @@ namespace Rill.Sph.Tests
         [Test]
         public void ASingleParticleFallsFreelyAndBounces()
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Settings = FluidSettings.Seed2003() };
             scene.Settings.TimeStep = 0.0005f;
             scene.Settings.Restitution = 0.5f;
             scene.Particles.Add(new FluidParticle(new Vector3(0.5f, 0.5f, 0.5f)));
@@ -46,7 +46,7 @@ namespace Rill.Sph.Tests
         [Test]
         public void PairForcesAreEqualAndOpposite()
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Settings = FluidSettings.Seed2003() };
             scene.Settings.Gravity = Vector3.Zero;
             scene.Particles.Add(new FluidParticle(new Vector3(0.5f, 0.5f, 0.5f), new Vector3(1, 0, 0)));
             scene.Particles.Add(new FluidParticle(new Vector3(0.52f, 0.51f, 0.5f), new Vector3(0, -1, 0)));

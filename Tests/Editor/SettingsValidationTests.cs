@@ -150,7 +150,7 @@ namespace Rill.Sph.Tests
         [Test]
         public void AFixedTimeStepBeyondTheStabilityLimitIsRejected()
         {
-            var settings = new FluidSettings { Stiffness = 1e6f };
+            var settings = new FluidSettings { Method = PressureMethod.Muller2003, AdaptiveTimeStep = false, Stiffness = 1e6f, Viscosity = 0 };
             double limit = 0.5 * settings.SmoothingRadius / Math.Sqrt(1e6);
             Assert.That(settings.StableTimeStep, Is.EqualTo(limit).Within(1e-9));
             SettingsProblem problem = settings.Validate().Single();
@@ -159,6 +159,55 @@ namespace Rill.Sph.Tests
 
             settings.TimeStep = (float)limit * 0.999f;
             Assert.That(settings.Validate(), Is.Empty, "a step at the limit is allowed");
+        }
+
+        [Test]
+        public void WcsphRefusesAFixedStepBeyondItsSoundSpeedLimit()
+        {
+            var settings = new FluidSettings { Method = PressureMethod.Wcsph, AdaptiveTimeStep = false, Viscosity = 0, TimeStep = 1e-3f };
+            settings.Wcsph.SoundSpeed = 40;
+            Assert.That(settings.StableTimeStep, Is.EqualTo(0.5 * settings.SmoothingRadius / 40).Within(1e-9));
+            Assert.That(settings.Validate().Single().Parameter, Is.EqualTo("TimeStep"));
+            settings.Method = PressureMethod.Dfsph;
+            Assert.That(settings.Validate(), Is.Empty, "Dfsph has no sound speed to limit its step");
+        }
+
+        [TestCase("MaxDensityError", 0f)]
+        [TestCase("MaxDensityError", float.NaN)]
+        [TestCase("MaxDivergenceError", -1f)]
+        [TestCase("WarmStart", 1.5f)]
+        public void EveryDfsphParameterOutsideItsRangeIsNamed(string parameter, float value)
+        {
+            var settings = new FluidSettings();
+            typeof(DfsphSettings).GetField(parameter).SetValue(settings.Dfsph, value);
+            SettingsProblem problem = settings.Validate().Single();
+            Assert.That(problem.Parameter, Is.EqualTo("Dfsph." + parameter));
+            Assert.That(problem.Allowed, Does.Contain("["));
+            settings.Method = PressureMethod.Muller2003;
+            settings.AdaptiveTimeStep = true;
+            Assert.That(settings.Validate(), Is.Empty, "another method ignores the Dfsph block");
+        }
+
+        [Test]
+        public void IterationCountsMustBeOrdered()
+        {
+            var settings = new FluidSettings();
+            settings.Dfsph.MaxIterations = 3;
+            settings.Dfsph.MinDensityIterations = 5;
+            Assert.That(settings.Validate().Single().Parameter, Is.EqualTo("Dfsph.MinDensityIterations"));
+            settings.Dfsph.MaxIterations = 0;
+            Assert.That(settings.Validate().Select(p => p.Parameter), Has.Member("Dfsph.MaxIterations"));
+        }
+
+        [Test]
+        public void CloneSharesNoMethodBlock()
+        {
+            var settings = new FluidSettings();
+            FluidSettings copy = settings.Clone();
+            copy.Dfsph.MaxIterations = 7;
+            copy.Wcsph.SoundSpeed = 5;
+            Assert.That(settings.Dfsph.MaxIterations, Is.Not.EqualTo(7));
+            Assert.That(settings.Wcsph.SoundSpeed, Is.Not.EqualTo(5));
         }
 
         [Test]

@@ -23,7 +23,7 @@ namespace Rill.Sph.Tests.Host
         const string Valid = @"{
   ""container"": { ""min"": [0, 0, 0], ""max"": [0.4, 0.4, 0.4] },
   ""blocks"": [ { ""min"": [0, 0, 0], ""max"": [0.1, 0.1, 0.1] } ],
-  ""settings"": { ""particleSpacing"": 0.02, ""smoothingRadius"": 0.034 }
+  ""settings"": { ""method"": ""muller2003"", ""adaptiveTimeStep"": false, ""viscosity"": 10, ""timeStep"": 0.0004, ""particleSpacing"": 0.02, ""smoothingRadius"": 0.034 }
 }";
 
         (int code, string stdout, string stderr) Rill(params string[] args)

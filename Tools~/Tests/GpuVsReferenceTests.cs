@@ -11,7 +11,7 @@ namespace Rill.Sph.Tests.Host
     {
         static FluidScene SettlingBlock(NeighbourSort sort)
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.24f, 0.3f, 0.24f)), Jitter = 0.1f, Seed = 11 };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.24f, 0.3f, 0.24f)), Jitter = 0.1f, Seed = 11, Settings = FluidSettings.Seed2003() };
             scene.Settings.Sort = sort;
             scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.02f, 0, 0.02f), new Vector3(0.18f, 0.16f, 0.18f))));
             return scene;

@@ -1,3 +1,5 @@
+using System;
+
 namespace Rill.Sph.Core
 {
     /// <summary>
@@ -41,35 +43,64 @@ namespace Rill.Sph.Core
         }
 
         /// <summary>
-        /// Gamma_b and G_b of a particle at x in the box with kernel support h: Gamma_b = sum_f Gamma(d_f / h)
-        /// stands for sum_b V_b W_ib, and G_b = sum_f -(A(d_f / h) / h) n_f, the gradient of Gamma_b with
-        /// respect to x, for sum_b V_b grad W_ib; it points into the walls. Only faces nearer than h count.
-        /// Edges and corners count the overlap of two half-spaces twice, as methods.md accepts.
+        /// Gamma_b and G_b of a particle at x in the box with kernel support h, every wall moved out by offset
+        /// (WallOffset). The walls' half-spaces overlap at edges and corners, so Gamma_b is their union,
+        /// 1 - prod_f (1 - Gamma_f): exact for one wall, where two walls meet (1/4) and in a corner (1/8), and
+        /// what a separable kernel gives everywhere. It stands for sum_b V_b W_ib; G_b, its gradient with
+        /// respect to x, stands for sum_b V_b grad W_ib and points into the walls.
         /// </summary>
-        public static (double VolumeFraction, Double3 Gradient) Sum(Double3 x, Box box, double h)
+        public static (double VolumeFraction, Double3 Gradient) Sample(Double3 x, Box box, double h, double offset)
         {
-            double gamma = 0;
-            double gx = 0, gy = 0, gz = 0;
-            AddAxis(x.X, box.Min.X, box.Max.X, h, ref gamma, ref gx);
-            AddAxis(x.Y, box.Min.Y, box.Max.Y, h, ref gamma, ref gy);
-            AddAxis(x.Z, box.Min.Z, box.Max.Z, h, ref gamma, ref gz);
-            return (gamma, new Double3(gx, gy, gz));
+            double outside = 1;
+            Double3 outsideGradient = Double3.Zero;
+            AddWall(x.X - box.Min.X, new Double3(1, 0, 0));
+            AddWall(box.Max.X - x.X, new Double3(-1, 0, 0));
+            AddWall(x.Y - box.Min.Y, new Double3(0, 1, 0));
+            AddWall(box.Max.Y - x.Y, new Double3(0, -1, 0));
+            AddWall(x.Z - box.Min.Z, new Double3(0, 0, 1));
+            AddWall(box.Max.Z - x.Z, new Double3(0, 0, -1));
+            return (1 - outside, -1 * outsideGradient);
+
+            void AddWall(double distance, Double3 inwardNormal)
+            {
+                double s = Clamp01((Math.Max(distance, 0) + offset) / h);
+                if (s >= 1) return;
+                double volume = VolumeFraction(s);
+                Double3 volumeGradient = -PlaneIntegral(s) / h * inwardNormal;
+                outsideGradient = (1 - volume) * outsideGradient - outside * volumeGradient;
+                outside *= 1 - volume;
+            }
         }
 
-        // The lower face has inward normal +e, the upper one -e; d is measured along that normal.
-        static void AddAxis(double x, double lo, double hi, double h, ref double gamma, ref double gradient)
+        /// <summary>
+        /// How far each wall is moved out (m) so that a lattice at rest spacing filling the half-space, its
+        /// first layer at spacing / 2 from the plane as ParticleLattice puts it, reads exactly rho0 there:
+        /// the integrals are exact for a continuum, and the lattice samples the kernel coarsely (at h = 2 s its
+        /// first layer would read 1.038 rho0, Documentation~/methods.md). Found by bisection; 0 if no offset in
+        /// [0, h / 2] gets there.
+        /// </summary>
+        public static double WallOffset(double spacing, double h)
         {
-            double below = x - lo, above = hi - x;
-            if (below < h)
+            var kernel = new CubicSpline(h);
+            double volume = spacing * spacing * spacing;
+            int reach = (int)Math.Ceiling(h / spacing);
+            double lattice = 0;
+            for (int i = 0; i <= reach; i++)
+            for (int j = -reach; j <= reach; j++)
+            for (int k = -reach; k <= reach; k++)
+                lattice += volume * kernel.W(spacing * Math.Sqrt(i * i + j * j + k * k));
+
+            double missing = 1 - lattice;
+            double lo = 0, hi = 0.5 * h;
+            if (VolumeFraction((0.5 * spacing + lo) / h) <= missing) return 0;
+            if (VolumeFraction((0.5 * spacing + hi) / h) > missing) return hi;
+            for (int step = 0; step < 60; step++)
             {
-                gamma += VolumeFraction(below / h);
-                gradient -= PlaneIntegral(below / h) / h;
+                double mid = 0.5 * (lo + hi);
+                if (VolumeFraction((0.5 * spacing + mid) / h) > missing) lo = mid;
+                else hi = mid;
             }
-            if (above < h)
-            {
-                gamma += VolumeFraction(above / h);
-                gradient += PlaneIntegral(above / h) / h;
-            }
+            return 0.5 * (lo + hi);
         }
 
         static double Clamp01(double s) => s < 0 ? 0 : s > 1 ? 1 : s;

@@ -41,7 +41,7 @@ float WallPlane(float s)
 // outside: 1 - volume so far; outsideGradient: its gradient.
 void AddWall(inout float outside, inout float3 outsideGradient, float distance, float3 inwardNormal)
 {
-    float s = saturate(distance * InvSmoothingRadius);
+    float s = saturate((max(distance, 0.0) + WallOffset) * InvSmoothingRadius);
     if (s >= 1) return;
     float volume = WallVolume(s);
     float3 volumeGradient = -WallPlane(s) * InvSmoothingRadius * inwardNormal;
@@ -50,7 +50,8 @@ void AddWall(inout float outside, inout float3 outsideGradient, float distance, 
 }
 
 // distance to a face: from the particle to its plane along the inward normal; a particle past
-// the plane counts as on it.
+// the plane counts as on it. The integrals start WallOffset behind each face, where a lattice at
+// rest spacing reads rho0 in its first layer.
 BoundarySample SampleContainer(float3 x)
 {
     float outside = 1;

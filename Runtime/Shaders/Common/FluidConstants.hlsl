@@ -46,9 +46,9 @@ cbuffer FluidConstants
     float ParticleVolume;       // V = m / rho0 = spacing^3
 
     float KinematicViscosity;   // nu = mu / rho0
+    float WallOffset;           // how far the walls' kernel integrals sit behind the faces (ContainerWalls.WallOffset)
     float Padding0;             // keeps the block a multiple of 16 bytes
     float Padding1;
-    float Padding2;
 };
 
 #endif

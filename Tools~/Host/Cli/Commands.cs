@@ -101,6 +101,11 @@ namespace Rill.Sph.Host.Cli
             stdout.WriteLine($"density error mean {100 * d.MeanDensityError:0.##}% max {100 * d.MaxDensityError:0.##}%, " +
                              $"max speed {d.MaxSpeed:0.###} m/s, kinetic energy {d.KineticEnergy:0.####} J, " +
                              $"centre of mass ({d.CenterOfMass.X:0.###}, {d.CenterOfMass.Y:0.###}, {d.CenterOfMass.Z:0.###}) m");
+            stdout.WriteLine($"compression mean {100 * d.MeanCompression:0.###}% max {100 * d.MaxCompression:0.##}%, " +
+                             $"penetrations {d.Penetrations} (fluid the safety clamp caught), spray contacts {d.SprayContacts}");
+            if (run.Iterations.density > 0)
+                stdout.WriteLine($"Dfsph iterations per step: {run.Iterations.density:0.##} density, {run.Iterations.divergence:0.##} divergence" +
+                                 (run.Iterations.atLimit > 0 ? $", {run.Iterations.atLimit} solves stopped at MaxIterations" : ""));
             stdout.WriteLine($"NaN particles: {d.NanCount}, outside the container: {d.OutsideCount}");
             foreach (var k in run.KernelMillisecondsPerStep.OrderByDescending(k => k.Value))
                 stdout.WriteLine($"  {k.Key,-34} {k.Value,8:0.000} ms/step");
@@ -123,7 +128,7 @@ namespace Rill.Sph.Host.Cli
                 var p = state.Positions[i];
                 var v = state.Velocities[i];
                 float rho = state.Densities[i];
-                float pressure = settings.Stiffness * (rho - settings.RestDensity);
+                float pressure = state.Pressures[i];
                 csv.Append(string.Format(c, "{0},{1:R},{2:R},{3:R},{4:R},{5:R},{6:R},{7:R},{8:R}\n", i, p.X, p.Y, p.Z, v.X, v.Y, v.Z, rho, pressure));
             }
             File.WriteAllText(path, csv.ToString());

@@ -25,6 +25,9 @@ namespace Rill.Sph.Host.Cli
                     ? new Dictionary<string, double> { ["shortest"] = run.AdaptiveStepRange.shortest, ["longest"] = run.AdaptiveStepRange.longest }
                     : null,
                 ["wallSeconds"] = run.WallSeconds,
+                ["iterations"] = s.Method == PressureMethod.Dfsph
+                    ? new Dictionary<string, double> { ["densityPerStep"] = run.Iterations.density, ["divergencePerStep"] = run.Iterations.divergence, ["solvesAtMaxIterations"] = run.Iterations.atLimit }
+                    : null,
                 ["msPerStep"] = new Dictionary<string, double>
                 {
                     ["median"] = Simulation.Percentile(run.StepMilliseconds, 0.5),
@@ -36,6 +39,7 @@ namespace Rill.Sph.Host.Cli
                 ["failure"] = run.Failure,
                 ["settings"] = new Dictionary<string, object>
                 {
+                    ["method"] = s.Method.ToString().ToLowerInvariant(),
                     ["particleSpacing"] = s.ParticleSpacing,
                     ["smoothingRadius"] = s.SmoothingRadius,
                     ["restDensity"] = s.RestDensity,
@@ -48,6 +52,8 @@ namespace Rill.Sph.Host.Cli
                     ["adaptiveTimeStep"] = s.AdaptiveTimeStep,
                     ["courantNumber"] = s.CourantNumber,
                     ["particleMass"] = s.ParticleMass,
+                    ["dfsph"] = s.Method == PressureMethod.Dfsph ? s.Dfsph : null,
+                    ["wcsph"] = s.Method == PressureMethod.Wcsph ? s.Wcsph : null,
                 },
                 ["history"] = run.History.Select(h => new Dictionary<string, object>
                 {
@@ -62,6 +68,10 @@ namespace Rill.Sph.Host.Cli
         {
             ["meanDensityError"] = d.MeanDensityError,
             ["maxDensityError"] = d.MaxDensityError,
+            ["meanCompression"] = d.MeanCompression,
+            ["maxCompression"] = d.MaxCompression,
+            ["penetrations"] = d.Penetrations,
+            ["sprayContacts"] = d.SprayContacts,
             ["maxSpeed"] = d.MaxSpeed,
             ["kineticEnergy"] = d.KineticEnergy,
             ["momentum"] = new[] { d.Momentum.X, d.Momentum.Y, d.Momentum.Z },
@@ -73,7 +83,7 @@ namespace Rill.Sph.Host.Cli
 
         public static void Write(string path, object report)
         {
-            var options = new JsonSerializerOptions { WriteIndented = true, NumberHandling = System.Text.Json.Serialization.JsonNumberHandling.AllowNamedFloatingPointLiterals };
+            var options = new JsonSerializerOptions { WriteIndented = true, IncludeFields = true, NumberHandling = System.Text.Json.Serialization.JsonNumberHandling.AllowNamedFloatingPointLiterals };
             File.WriteAllText(path, JsonSerializer.Serialize(report, options) + "\n");
         }
     }

@@ -23,6 +23,8 @@ namespace Rill.Sph.Host.Cli
         public double SimulatedSeconds;
         public double WallSeconds;
         public (double shortest, double longest) AdaptiveStepRange;
+        /// <summary>Dfsph: mean iterations per substep of each solve, and the solves that stopped at MaxIterations.</summary>
+        public (double density, double divergence, long atLimit) Iterations;
         public readonly List<double> StepMilliseconds = new List<double>();
         public Dictionary<string, double> KernelMillisecondsPerStep = new Dictionary<string, double>();
         public readonly List<Sample> History = new List<Sample>();
@@ -76,6 +78,7 @@ namespace Rill.Sph.Host.Cli
             result.Steps = solver.StepCount;
             result.SimulatedSeconds = solver.SimulatedTime;
             result.AdaptiveStepRange = solver.AdaptiveStepRange;
+            result.Iterations = solver.MeanIterations;
             result.KernelMillisecondsPerStep = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / Math.Max(result.Steps, 1));
             result.FinalState = solver.ReadState();
             result.Final = FluidDiagnostics.Measure(result.FinalState, settings, solver.Container);

@@ -14,6 +14,8 @@ namespace Rill.Sph.Host.Validation
 
         static FluidSettings Water(float spacing, float stiffness, float viscosity, float timeStep) => new FluidSettings
         {
+            Method = PressureMethod.Muller2003,
+            AdaptiveTimeStep = false,
             ParticleSpacing = spacing,
             SmoothingRadius = 1.7f * spacing,
             Stiffness = stiffness,
@@ -21,11 +23,23 @@ namespace Rill.Sph.Host.Validation
             TimeStep = timeStep,
         };
 
+        /// <summary>Water at this spacing with an incompressible or weakly compressible method: h = 2 spacing, the clock on.</summary>
+        public static FluidSettings Water(PressureMethod method, float spacing, float viscosity) => new FluidSettings
+        {
+            Method = method,
+            ParticleSpacing = spacing,
+            SmoothingRadius = 2 * spacing,
+            Viscosity = viscosity,
+            TimeStep = 5e-3f,
+            AdaptiveTimeStep = true,
+        };
+
         // ---------------------------------------------------------------- hydrostatic tank
 
         public sealed class TankResult
         {
             public float Stiffness;
+            public PressureMethod Method;
             public double Height, ProfileError, PressureSlope, MeanDensityError, ResidualSpeed, RmsSpeed, WallSeconds, SimulatedSeconds;
             public readonly List<(double depth, double pressure, double reference)> Profile = new List<(double, double, double)>();
             public FluidDiagnostics Final;
@@ -35,20 +49,29 @@ namespace Rill.Sph.Host.Validation
         /// A column at rest, settled: pressure k (rho - rho0) against rho0 g depth, in ten depth bins of
         /// the particles at least h from every wall, as an RMS share of rho0 g H.
         /// </summary>
-        public static TankResult Tank(VulkanComputeDevice device, CaseSize size, float stiffness, float spacing = 0)
+        public static TankResult Tank(VulkanComputeDevice device, CaseSize size, float stiffness, float spacing = 0,
+            PressureMethod method = PressureMethod.Muller2003)
         {
             float s = spacing > 0 ? spacing : size == CaseSize.Small ? 0.02f : 0.01f;
             const float width = 0.2f, height = 0.3f;
-            // Viscosity only speeds the settling; the state at rest does not depend on it.
-            var settings = Water(s, stiffness, 50f, 0);
-            settings.TimeStep = (float)Math.Min(4e-4 * s / 0.02, 0.8 * settings.StableTimeStep);
+            FluidSettings settings;
+            if (method == PressureMethod.Muller2003)
+            {
+                // Viscosity only speeds the settling; the state at rest does not depend on it.
+                settings = Water(s, stiffness, 50f, 0);
+                settings.TimeStep = (float)Math.Min(4e-4 * s / 0.02, 0.8 * settings.StableTimeStep);
+            }
+            else
+            {
+                settings = Water(method, s, 1f);
+            }
             // The settled packing decides how much pressure Müller's force needs to carry the column,
             // so the run must be repeatable: the bitonic sort's order does not depend on timing.
             settings.Sort = NeighbourSort.Bitonic;
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(width, 1.5f * height, width)), Settings = settings };
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(width, height, width))));
 
-            var result = new TankResult { Stiffness = stiffness };
+            var result = new TankResult { Stiffness = stiffness, Method = method };
             using var solver = new FluidSolver(device, scene);
             ParticleState last = null;
             double duration = size == CaseSize.Small ? 1.5 : 2.5;
@@ -69,7 +92,7 @@ namespace Rill.Sph.Host.Validation
                 Vector4 p = last.Positions[i];
                 if (p.X < h || p.X > width - h || p.Z < h || p.Z > width - h || p.Y < h || p.Y > height) continue;
                 int bin = (int)Math.Clamp((p.Y - h) / (height - h) * bins, 0, bins - 1);
-                pressures[bin] += settings.Stiffness * (last.Densities[i] - rho0);
+                pressures[bin] += last.Pressures[i];
                 heights[bin] += p.Y;
                 counts[bin]++;
             }
@@ -107,13 +130,22 @@ namespace Rill.Sph.Host.Validation
             public FluidDiagnostics Final;
         }
 
-        public static FluidScene DamBreakScene(CaseSize size, float spacing = 0, float stiffness = 1000f, float timeStep = 0, int depthInSpacings = 0)
+        public static FluidScene DamBreakScene(CaseSize size, float spacing = 0, float stiffness = 1000f, float timeStep = 0, int depthInSpacings = 0,
+            PressureMethod method = PressureMethod.Muller2003)
         {
             const float a = 0.2f;
             float s = spacing > 0 ? spacing : size == CaseSize.Small ? a / 16 : a / 40;
             float depth = (depthInSpacings > 0 ? depthInSpacings : size == CaseSize.Small ? 4 : 6) * s;
-            var settings = Water(s, stiffness, 10f, 0);
-            settings.TimeStep = timeStep > 0 ? timeStep : (float)(0.25 * settings.SmoothingRadius / (settings.SoundSpeed + 2 * Math.Sqrt(2 * G * 2 * a)));
+            FluidSettings settings;
+            if (method == PressureMethod.Muller2003)
+            {
+                settings = Water(s, stiffness, 10f, 0);
+                settings.TimeStep = timeStep > 0 ? timeStep : (float)(0.25 * settings.SmoothingRadius / (settings.SoundSpeed + 2 * Math.Sqrt(2 * G * 2 * a)));
+            }
+            else
+            {
+                settings = Water(method, s, 0.01f);
+            }
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(5 * a, 2.5f * a, depth)), Settings = settings };
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(a, 2 * a, depth))));
             return scene;

@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// The same equations as the GPU kernels, in double precision over all pairs: the test oracle.
+    /// The same equations as the Muller2003 kernels, in double precision over all pairs: the test oracle.
     /// O(n^2), for small scenes only.
     /// </summary>
     public sealed class ReferenceSolver
@@ -24,6 +24,8 @@ namespace Rill.Sph.Core
         public ReferenceSolver(FluidScene scene)
         {
             scene.ThrowIfInvalid();
+            if (scene.Settings.Method != PressureMethod.Muller2003)
+                throw new ArgumentException($"ReferenceSolver is the Muller2003 oracle; the scene's method is {scene.Settings.Method}", nameof(scene));
             settings = scene.Settings.Clone();
             container = scene.Container;
             kernels = new SmoothingKernels(settings.SmoothingRadius);
