@@ -1,0 +1,159 @@
+using System;
+
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// Divergence-free SPH (Bender &amp; Koschier 2015, 2017) in double precision over all pairs, steps 1-7
+    /// of Documentation~/methods.md ("Dfsph"): the test oracle of Shaders/Methods/Dfsph. Pressure acts
+    /// through the two velocity solves, so Forces holds the viscous force density rho_i a_visc,i only,
+    /// and Pressures the constant-density solve's p_i = K_i rho_i^2 / rho0.
+    /// </summary>
+    public sealed class DfsphReference : ReferenceParticles
+    {
+        readonly DfsphSettings dfsph;
+
+        /// <summary>Warm start of the constant-density solve, kappa_i (m^2/s^2): what the GPU keeps in Positions.w.</summary>
+        public readonly double[] Kappa;
+
+        /// <summary>Warm start of the divergence-free solve, kappa^v_i (m^2/s, dt-free): what the GPU keeps in Velocities.w.</summary>
+        public readonly double[] KappaV;
+
+        // Per step: rho~_i, F_i = 1 / D_i, the walls' G_b(i), the corrections c_i and the non-pressure accelerations.
+        readonly double[] volumes, factors, corrections;
+        readonly Double3[] wallGradients, accelerations;
+        Neighbour[][] rows;
+
+        public DfsphReference(FluidScene scene) : base(scene)
+        {
+            dfsph = Settings.Dfsph;
+            Kappa = new double[Count];
+            KappaV = new double[Count];
+            volumes = new double[Count];
+            factors = new double[Count];
+            corrections = new double[Count];
+            wallGradients = new Double3[Count];
+            accelerations = new Double3[Count];
+        }
+
+        /// <summary>Applies of the last step's divergence-free solve after its warm start (0 when it is off).</summary>
+        public int DivergenceIterations { get; private set; }
+
+        /// <summary>The divergence-free solve's final error eta_v = dt mean_i max(D rho~_i / Dt, 0), dt of the step before.</summary>
+        public double DivergenceError { get; private set; }
+
+        /// <summary>Applies of the last step's constant-density solve after its warm start.</summary>
+        public int DensityIterations { get; private set; }
+
+        /// <summary>The constant-density solve's final error eta = mean_i max(rho~*_i - 1, 0), the predicted mean compression.</summary>
+        public double DensityError { get; private set; }
+
+        protected override double Substep()
+        {
+            ComputeDensityAndFactor();
+
+            if (dfsph.DivergenceSolve)
+                (DivergenceIterations, DivergenceError) = Solve(KappaV, divergence: true, LastTimeStep);
+            else
+                (DivergenceIterations, DivergenceError) = (0, 0);
+
+            for (int i = 0; i < Count; i++)
+            {
+                Double3 viscous = ViscousAcceleration(i, rows[i]);
+                Forces[i] = Densities[i] * viscous;
+                accelerations[i] = Gravity + viscous;
+            }
+
+            // No sound speed: the incompressible solve has no acoustic limit, only the CFL condition on velocity.
+            double dt = ChooseTimeStep(0, accelerations);
+            for (int i = 0; i < Count; i++)
+                Velocities[i] += dt * accelerations[i];
+
+            (DensityIterations, DensityError) = Solve(Kappa, divergence: false, dt);
+            for (int i = 0; i < Count; i++)
+                Pressures[i] = Kappa[i] * Densities[i] * Densities[i] / RestDensity;
+
+            Move(dt);
+            return dt;
+        }
+
+        // Step 1. D_i is alpha_i of Bender & Koschier 2017 (eq. 8) for the density normalised by rho0:
+        // the response of i's compression rate to its own correction, through itself and its neighbours.
+        void ComputeDensityAndFactor()
+        {
+            rows = FindNeighbours();
+            for (int i = 0; i < Count; i++)
+            {
+                var (wallVolume, wallGradient) = ContainerWalls.Sum(Positions[i], Container, H);
+                wallGradients[i] = wallGradient;
+                volumes[i] = Volume * KernelSum(rows[i]) + wallVolume;
+                Densities[i] = RestDensity * volumes[i];
+
+                Double3 g = wallGradient;
+                double squares = 0;
+                foreach (Neighbour n in rows[i])
+                {
+                    Double3 gj = Volume * n.Gradient;
+                    g += gj;
+                    squares += Double3.Dot(gj, gj);
+                }
+                double d = Double3.Dot(g, g) + squares;
+                factors[i] = d > 1e-6 / (H * H) ? 1 / d : 0;
+            }
+        }
+
+        // Steps 2 and 6: Jacobi iterations of Bender & Koschier 2017, alg. 2 (divergence) and alg. 3 (density).
+        // Returns the applies after the warm start and the error of the last residual; kappa ends as the
+        // sum of every c applied, the next step's warm start.
+        (int iterations, double error) Solve(double[] kappa, bool divergence, double dt)
+        {
+            for (int i = 0; i < Count; i++)
+                corrections[i] = dfsph.WarmStart * kappa[i];
+            Apply(divergence ? 1 : dt);
+            Array.Copy(corrections, kappa, Count);
+
+            int minimum = divergence ? dfsph.MinDivergenceIterations : dfsph.MinDensityIterations;
+            double tolerance = divergence ? dfsph.MaxDivergenceError : dfsph.MaxDensityError;
+            for (int iterations = 0; ; iterations++)
+            {
+                double error = Residual(divergence, dt);
+                if ((error <= tolerance && iterations >= minimum) || iterations >= dfsph.MaxIterations)
+                    return (iterations, error);
+                Apply(divergence ? 1 : dt);
+                for (int i = 0; i < Count; i++)
+                    kappa[i] += corrections[i];
+            }
+        }
+
+        // v_i -= scale (sum_j V (c_i + c_j) grad W_ij + c_i G_b): symmetric in i and j, so momentum is kept
+        // apart from what the walls take. The change depends on c only, so v can be updated in place.
+        void Apply(double scale)
+        {
+            for (int i = 0; i < Count; i++)
+            {
+                double ci = corrections[i];
+                Double3 dv = ci * wallGradients[i];
+                foreach (Neighbour n in rows[i])
+                    dv += Volume * (ci + corrections[n.J]) * n.Gradient;
+                Velocities[i] -= scale * dv;
+            }
+        }
+
+        // The compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b (v_b = 0), the
+        // residual r_i (compression only: a free surface may expand) and the next c_i = r_i F_i (/ dt^2).
+        // Returns the error: dt mean r_i for the divergence solve (c is then dt-free), mean r_i for density.
+        double Residual(bool divergence, double dt)
+        {
+            double sum = 0;
+            for (int i = 0; i < Count; i++)
+            {
+                double rate = Double3.Dot(Velocities[i], wallGradients[i]);
+                foreach (Neighbour n in rows[i])
+                    rate += Volume * Double3.Dot(Velocities[i] - Velocities[n.J], n.Gradient);
+                double r = divergence ? Math.Max(rate, 0) : Math.Max(volumes[i] + dt * rate - 1, 0);
+                corrections[i] = divergence ? r * factors[i] : r * factors[i] / (dt * dt);
+                sum += r;
+            }
+            return sum / Count * (divergence ? dt : 1);
+        }
+    }
+}

@@ -1,0 +1,192 @@
+using System;
+using System.Collections.Generic;
+
+namespace Rill.Sph.Core
+{
+    /// <summary>
+    /// What the double-precision references of the cubic-spline methods (Wcsph, Dfsph) share: the
+    /// particles of a scene, all-pairs neighbours, the container walls, Morris viscosity, the time step
+    /// rule and the move with its counted clamp, each as written in Documentation~/methods.md. O(n^2),
+    /// for test scenes of a few hundred particles.
+    /// </summary>
+    public abstract class ReferenceParticles
+    {
+        protected readonly FluidSettings Settings;
+        protected readonly CubicSpline Kernel;
+        protected readonly Box Container;
+        protected readonly double H, Mass, Volume, RestDensity;
+        protected readonly Double3 Gravity;
+
+        public readonly Double3[] Positions;
+        public readonly Double3[] Velocities;
+        public readonly double[] Densities;
+        public readonly double[] Pressures;
+
+        /// <summary>Non-gravity force density of the last step; what it holds depends on the method.</summary>
+        public readonly Double3[] Forces;
+
+        protected ReferenceParticles(FluidScene scene)
+        {
+            scene.ThrowIfInvalid();
+            Settings = scene.Settings.Clone();
+            Container = scene.Container;
+            H = Settings.SmoothingRadius;
+            Kernel = new CubicSpline(H);
+            RestDensity = Settings.RestDensity;
+            Volume = (double)Settings.ParticleSpacing * Settings.ParticleSpacing * Settings.ParticleSpacing;
+            Mass = RestDensity * Volume;
+            Gravity = new Double3(Settings.Gravity);
+            LastTimeStep = Settings.TimeStep;
+
+            List<FluidParticle> particles = ParticleLattice.Fill(scene);
+            int n = particles.Count;
+            Positions = new Double3[n];
+            Velocities = new Double3[n];
+            Densities = new double[n];
+            Pressures = new double[n];
+            Forces = new Double3[n];
+            for (int i = 0; i < n; i++)
+            {
+                Positions[i] = new Double3(particles[i].Position);
+                Velocities[i] = new Double3(particles[i].Velocity);
+            }
+        }
+
+        public int Count => Positions.Length;
+
+        /// <summary>dt of the last step; TimeStep before the first.</summary>
+        public double LastTimeStep { get; private set; }
+
+        /// <summary>Particles the clamp has caught since the start, each counted once per step.</summary>
+        public long Penetrations { get; private set; }
+
+        public void Step(int steps = 1)
+        {
+            for (int s = 0; s < steps; s++)
+                LastTimeStep = Substep();
+        }
+
+        /// <summary>One substep of the method; returns its dt.</summary>
+        protected abstract double Substep();
+
+        /// <summary>A particle j within h of i (j != i): x_ij and grad_i W_ij.</summary>
+        protected readonly struct Neighbour
+        {
+            public readonly int J;
+            public readonly Double3 Xij, Gradient;
+            public readonly double R;
+
+            public Neighbour(int j, Double3 xij, double r, Double3 gradient)
+            {
+                J = j;
+                Xij = xij;
+                R = r;
+                Gradient = gradient;
+            }
+        }
+
+        /// <summary>Every j != i with r &lt; h, by brute force over all pairs (the GPU's grid visits the same set).</summary>
+        protected Neighbour[][] FindNeighbours()
+        {
+            var rows = new Neighbour[Count][];
+            var row = new List<Neighbour>();
+            for (int i = 0; i < Count; i++)
+            {
+                row.Clear();
+                for (int j = 0; j < Count; j++)
+                {
+                    if (j == i) continue;
+                    Double3 xij = Positions[i] - Positions[j];
+                    double r = xij.Length;
+                    if (r < H) row.Add(new Neighbour(j, xij, r, Kernel.Gradient(xij, r)));
+                }
+                rows[i] = row.ToArray();
+            }
+            return rows;
+        }
+
+        /// <summary>sum_j W_ij over the neighbours and i itself (r = 0).</summary>
+        protected double KernelSum(Neighbour[] row)
+        {
+            double sum = Kernel.W(0);
+            foreach (Neighbour n in row) sum += Kernel.W(n.R);
+            return sum;
+        }
+
+        /// <summary>
+        /// Morris, Fox &amp; Zhu 1997 as in Monaghan 2005 (eq. 6.4, d = 3):
+        /// 2 (d + 2) nu sum_j (m / rho_j) (v_ij . x_ij) / (r^2 + 0.01 h^2) grad W_ij, with nu = mu / rho0.
+        /// Zero without viscosity; the walls are slip walls.
+        /// </summary>
+        protected Double3 ViscousAcceleration(int i, Neighbour[] row)
+        {
+            if (Settings.Viscosity <= 0) return Double3.Zero;
+            double nu = Settings.Viscosity / RestDensity;
+            Double3 a = Double3.Zero;
+            foreach (Neighbour n in row)
+            {
+                double vx = Double3.Dot(Velocities[i] - Velocities[n.J], n.Xij);
+                a += Mass / Densities[n.J] * vx / (n.R * n.R + 0.01 * H * H) * n.Gradient;
+            }
+            return 10 * nu * a;
+        }
+
+        /// <summary>
+        /// methods.md "Dfsph" step 4: min(TimeStep, lambda h / (c + max|v|), lambda sqrt(h / max|a|),
+        /// 0.125 h^2 / nu) with AdaptiveTimeStep (Morris et al. 1997, sec. 2.4), else TimeStep.
+        /// </summary>
+        protected double ChooseTimeStep(double soundSpeed, Double3[] accelerations)
+        {
+            double dt = Settings.TimeStep;
+            if (!Settings.AdaptiveTimeStep) return dt;
+
+            double maxSpeed = 0, maxAcceleration = 0;
+            for (int i = 0; i < Count; i++)
+            {
+                maxSpeed = Math.Max(maxSpeed, Velocities[i].Length);
+                maxAcceleration = Math.Max(maxAcceleration, accelerations[i].Length);
+            }
+            double lambda = Settings.CourantNumber;
+            dt = Math.Min(dt, Settings.ViscousTimeLimit);
+            if (soundSpeed + maxSpeed > 0) dt = Math.Min(dt, lambda * H / (soundSpeed + maxSpeed));
+            if (maxAcceleration > 0) dt = Math.Min(dt, lambda * Math.Sqrt(H / maxAcceleration));
+            return dt;
+        }
+
+        /// <summary>
+        /// x += dt v, then the safety net: a coordinate outside the box is put back on the face and its
+        /// outward velocity reflected with Restitution; each particle so caught is a penetration.
+        /// </summary>
+        protected void Move(double dt)
+        {
+            for (int i = 0; i < Count; i++)
+            {
+                Double3 x = Positions[i] + dt * Velocities[i], v = Velocities[i];
+                double x0 = x.X, x1 = x.Y, x2 = x.Z, v0 = v.X, v1 = v.Y, v2 = v.Z;
+                bool caught = Clamp(ref x0, ref v0, Container.Min.X, Container.Max.X);
+                caught |= Clamp(ref x1, ref v1, Container.Min.Y, Container.Max.Y);
+                caught |= Clamp(ref x2, ref v2, Container.Min.Z, Container.Max.Z);
+                if (caught) Penetrations++;
+                Positions[i] = new Double3(x0, x1, x2);
+                Velocities[i] = new Double3(v0, v1, v2);
+            }
+        }
+
+        bool Clamp(ref double x, ref double v, double lo, double hi)
+        {
+            if (x < lo)
+            {
+                x = lo;
+                if (v < 0) v = -Settings.Restitution * v;
+                return true;
+            }
+            if (x > hi)
+            {
+                x = hi;
+                if (v > 0) v = -Settings.Restitution * v;
+                return true;
+            }
+            return false;
+        }
+    }
+}
