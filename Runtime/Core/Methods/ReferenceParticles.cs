@@ -15,6 +15,8 @@ namespace Rill.Sph.Core
         protected readonly CubicSpline Kernel;
         protected readonly Box Container;
         protected readonly double H, Mass, Volume, RestDensity;
+        /// <summary>ContainerWalls.WallOffset of the spacing and h, rounded to float as the GPU gets it.</summary>
+        protected readonly double WallOffset;
         protected readonly Double3 Gravity;
 
         public readonly Double3[] Positions;
@@ -32,6 +34,7 @@ namespace Rill.Sph.Core
             Container = scene.Container;
             H = Settings.SmoothingRadius;
             Kernel = new CubicSpline(H);
+            WallOffset = (float)ContainerWalls.WallOffset(Settings.ParticleSpacing, H);
             RestDensity = Settings.RestDensity;
             Volume = (double)Settings.ParticleSpacing * Settings.ParticleSpacing * Settings.ParticleSpacing;
             Mass = RestDensity * Volume;
@@ -114,21 +117,20 @@ namespace Rill.Sph.Core
         }
 
         /// <summary>
-        /// Morris, Fox &amp; Zhu 1997 as in Monaghan 2005 (eq. 6.4, d = 3):
-        /// 2 (d + 2) nu sum_j (m / rho_j) (v_ij . x_ij) / (r^2 + 0.01 h^2) grad W_ij, with nu = mu / rho0.
-        /// Zero without viscosity; the walls are slip walls.
+        /// Morris, Fox &amp; Zhu 1997, eq. 8 with a constant mu: sum_j m (2 mu / (rho_i rho_j)) (x_ij . grad W_ij) /
+        /// (r^2 + 0.01 h^2) v_ij. Zero without viscosity; the walls are slip walls.
         /// </summary>
         protected Double3 ViscousAcceleration(int i, Neighbour[] row)
         {
             if (Settings.Viscosity <= 0) return Double3.Zero;
-            double nu = Settings.Viscosity / RestDensity;
+            double mu = Settings.Viscosity;
             Double3 a = Double3.Zero;
             foreach (Neighbour n in row)
             {
-                double vx = Double3.Dot(Velocities[i] - Velocities[n.J], n.Xij);
-                a += Mass / Densities[n.J] * vx / (n.R * n.R + 0.01 * H * H) * n.Gradient;
+                double slope = Double3.Dot(n.Xij, n.Gradient) / (n.R * n.R + 0.01 * H * H);
+                a += Mass * 2 * mu / (Densities[i] * Densities[n.J]) * slope * (Velocities[i] - Velocities[n.J]);
             }
-            return 10 * nu * a;
+            return a;
         }
 
         /// <summary>

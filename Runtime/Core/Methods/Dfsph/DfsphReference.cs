@@ -15,8 +15,8 @@ namespace Rill.Sph.Core
         /// <summary>Warm start of the constant-density solve, kappa_i (m^2/s^2): what the GPU keeps in Positions.w.</summary>
         public readonly double[] Kappa;
 
-        /// <summary>Warm start of the divergence-free solve, kappa^v_i (m^2/s, dt-free): what the GPU keeps in Velocities.w.</summary>
-        public readonly double[] KappaV;
+        /// <summary>Half of each Jacobi correction of the constant-density solve (RELAXATION of Dfsph.compute).</summary>
+        public const double Relaxation = 0.5;
 
         // Per step: rho~_i, F_i = 1 / D_i, the walls' G_b(i), the corrections c_i and the non-pressure accelerations.
         readonly double[] volumes, factors, corrections;
@@ -27,7 +27,6 @@ namespace Rill.Sph.Core
         {
             dfsph = Settings.Dfsph;
             Kappa = new double[Count];
-            KappaV = new double[Count];
             volumes = new double[Count];
             factors = new double[Count];
             corrections = new double[Count];
@@ -52,7 +51,7 @@ namespace Rill.Sph.Core
             ComputeDensityAndFactor();
 
             if (dfsph.DivergenceSolve)
-                (DivergenceIterations, DivergenceError) = Solve(KappaV, divergence: true, LastTimeStep);
+                (DivergenceIterations, DivergenceError) = Solve(null, divergence: true, LastTimeStep);
             else
                 (DivergenceIterations, DivergenceError) = (0, 0);
 
@@ -83,7 +82,7 @@ namespace Rill.Sph.Core
             rows = FindNeighbours();
             for (int i = 0; i < Count; i++)
             {
-                var (wallVolume, wallGradient) = ContainerWalls.Sum(Positions[i], Container, H);
+                var (wallVolume, wallGradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset);
                 wallGradients[i] = wallGradient;
                 volumes[i] = Volume * KernelSum(rows[i]) + wallVolume;
                 Densities[i] = RestDensity * volumes[i];
@@ -102,25 +101,35 @@ namespace Rill.Sph.Core
         }
 
         // Steps 2 and 6: Jacobi iterations of Bender & Koschier 2017, alg. 2 (divergence) and alg. 3 (density).
-        // Returns the applies after the warm start and the error of the last residual; kappa ends as the
-        // sum of every c applied, the next step's warm start.
+        // Returns the applies after the warm start and the error of the last residual. The density solve
+        // starts from WarmStart times kappa and ends with kappa the sum of every c applied, the next step's
+        // warm start; the divergence-free solve starts cold (kappa null).
         (int iterations, double error) Solve(double[] kappa, bool divergence, double dt)
         {
-            for (int i = 0; i < Count; i++)
-                corrections[i] = dfsph.WarmStart * kappa[i];
-            Apply(divergence ? 1 : dt);
-            Array.Copy(corrections, kappa, Count);
+            if (divergence)
+            {
+                Array.Clear(corrections, 0, Count);
+            }
+            else
+            {
+                for (int i = 0; i < Count; i++)
+                    corrections[i] = dfsph.WarmStart * kappa[i];
+                if (dfsph.WarmStart > 0)
+                    Apply(dt);
+                Array.Copy(corrections, kappa, Count);
+            }
 
             int minimum = divergence ? dfsph.MinDivergenceIterations : dfsph.MinDensityIterations;
             double tolerance = divergence ? dfsph.MaxDivergenceError : dfsph.MaxDensityError;
             for (int iterations = 0; ; iterations++)
             {
-                double error = Residual(divergence, dt);
+                double error = Residual(kappa, divergence, dt);
                 if ((error <= tolerance && iterations >= minimum) || iterations >= dfsph.MaxIterations)
                     return (iterations, error);
                 Apply(divergence ? 1 : dt);
-                for (int i = 0; i < Count; i++)
-                    kappa[i] += corrections[i];
+                if (!divergence)
+                    for (int i = 0; i < Count; i++)
+                        kappa[i] += corrections[i];
             }
         }
 
@@ -139,9 +148,11 @@ namespace Rill.Sph.Core
         }
 
         // The compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b (v_b = 0), the
-        // residual r_i (compression only: a free surface may expand) and the next c_i = r_i F_i (/ dt^2).
+        // residual r_i (compression only: a free surface may expand) and the next c_i. Divergence: c_i = r_i F_i.
+        // Density: c_i = Relaxation (rho~*_i - 1) F_i / dt^2 of either sign, but not below -kappa_i, so that the
+        // pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
         // Returns the error: dt mean r_i for the divergence solve (c is then dt-free), mean r_i for density.
-        double Residual(bool divergence, double dt)
+        double Residual(double[] kappa, bool divergence, double dt)
         {
             double sum = 0;
             for (int i = 0; i < Count; i++)
@@ -149,9 +160,18 @@ namespace Rill.Sph.Core
                 double rate = Double3.Dot(Velocities[i], wallGradients[i]);
                 foreach (Neighbour n in rows[i])
                     rate += Volume * Double3.Dot(Velocities[i] - Velocities[n.J], n.Gradient);
-                double r = divergence ? Math.Max(rate, 0) : Math.Max(volumes[i] + dt * rate - 1, 0);
-                corrections[i] = divergence ? r * factors[i] : r * factors[i] / (dt * dt);
-                sum += r;
+                if (divergence)
+                {
+                    double r = Math.Max(rate, 0);
+                    corrections[i] = r * factors[i];
+                    sum += r;
+                }
+                else
+                {
+                    double error = volumes[i] + dt * rate - 1;
+                    corrections[i] = Math.Max(Relaxation * error * factors[i] / (dt * dt), -kappa[i]);
+                    sum += Math.Max(error, 0);
+                }
             }
             return sum / Count * (divergence ? dt : 1);
         }

@@ -25,8 +25,8 @@ namespace Rill.Sph.Core
         /// <summary>Run the divergence-free solve (Bender &amp; Koschier 2017, sec. 4.2); off saves work and costs stability.</summary>
         public bool DivergenceSolve = true;
 
-        /// <summary>Share of the last substep's pressure each solve starts from (0 = cold start, 1 = all of it).</summary>
-        public float WarmStart = 0.5f;
+        /// <summary>Share of the last substep's pressure the constant-density solve starts from (0 = cold start, 1 = all of it).</summary>
+        public float WarmStart = 1f;
 
         public const int MaxIterationLimit = 1000;
 

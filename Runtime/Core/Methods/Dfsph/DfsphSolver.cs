@@ -98,7 +98,7 @@ namespace Rill.Sph.Core
         (int rounds, float error) Solve(int solve, DfsphSettings dfsph)
         {
             Dispatch(shader, beginKernels[solve]);
-            if (dfsph.WarmStart > 0)
+            if (solve == DensitySolve && dfsph.WarmStart > 0)
                 Dispatch(shader, applyKernels[solve]);
             Dispatch(shader, residualKernels[solve]);
             shader.Dispatch(finishKernels[solve], 1, 1, 1);

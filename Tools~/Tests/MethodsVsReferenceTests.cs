@@ -1,0 +1,63 @@
+using System;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rill.Sph.Core;
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>The Wcsph and Dfsph kernels on the Vulkan device against their double-precision references.</summary>
+    public class MethodsVsReferenceTests
+    {
+        // A block against the floor and two walls, so every wall term and the free surface take part.
+        static FluidScene Block(PressureMethod method, NeighbourSort sort = NeighbourSort.Counting)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.16f, 0.2f, 0.12f)), Jitter = 0.1f, Seed = 5 };
+            scene.Settings.Method = method;
+            scene.Settings.Sort = sort;
+            scene.Settings.ParticleSpacing = 0.02f;
+            scene.Settings.SmoothingRadius = 0.04f;
+            scene.Settings.Viscosity = 0.5f;
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.12f, 0.12f, 0.12f)), new Vector3(0.3f, 0, 0)));
+            return scene;
+        }
+
+        static ReferenceParticles Reference(FluidScene scene) => scene.Settings.Method == PressureMethod.Dfsph
+            ? new DfsphReference(scene) : (ReferenceParticles)new WcsphReference(scene);
+
+        [Test]
+        public void OneStepMatchesTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method,
+            [Values] NeighbourSort sort)
+        {
+            FluidScene scene = Block(method, sort);
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            ReferenceParticles reference = Reference(scene);
+            for (int step = 0; step < 2; step++)
+            {
+                solver.Step();
+                reference.Step();
+                if (reference is DfsphReference dfsph)
+                {
+                    SolverIterations it = solver.LastIterations;
+                    Assert.That(it.Density, Is.EqualTo(dfsph.DensityIterations), $"density iterations, step {step}");
+                    Assert.That(it.Divergence, Is.EqualTo(dfsph.DivergenceIterations), $"divergence iterations, step {step}");
+                }
+            }
+            ParticleState gpu = solver.ReadState();
+
+            double maxSpeed = reference.Velocities.Max(v => v.Length), maxPressure = reference.Pressures.Max();
+            double worstDensity = 0, worstVelocity = 0, worstPressure = 0;
+            for (int i = 0; i < reference.Count; i++)
+            {
+                worstDensity = Math.Max(worstDensity, Math.Abs(gpu.Densities[i] - reference.Densities[i]) / reference.Densities[i]);
+                worstVelocity = Math.Max(worstVelocity, (new Double3(gpu.Velocities[i]) - reference.Velocities[i]).Length / maxSpeed);
+                worstPressure = Math.Max(worstPressure, Math.Abs(gpu.Pressures[i] - reference.Pressures[i]) / maxPressure);
+            }
+            TestContext.Progress.WriteLine($"{method} {sort}: density {worstDensity:E2}, velocity {worstVelocity:E2}, pressure {worstPressure:E2} (relative)");
+            Assert.That(maxPressure, Is.GreaterThan(0), "the block is under pressure");
+            Assert.That(worstDensity, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(worstVelocity, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-4));
+        }
+    }
+}
