@@ -1,0 +1,291 @@
+using System;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rill.Sph.Core;
+
+namespace Rill.Sph.Tests
+{
+    public class DfsphReferenceTests
+    {
+        const float Spacing = 0.02f, H = 0.04f;
+
+        static FluidScene Scene(Box container)
+        {
+            var scene = new FluidScene { Container = container, Jitter = 0 };
+            scene.Settings.Method = PressureMethod.Dfsph;
+            scene.Settings.ParticleSpacing = Spacing;
+            scene.Settings.SmoothingRadius = H;
+            return scene;
+        }
+
+        // A 1 m box with the fluid at its centre: no wall is within h of any particle.
+        static FluidScene OpenScene()
+        {
+            FluidScene scene = Scene(new Box(Vector3.Zero, Vector3.One));
+            scene.Settings.Gravity = Vector3.Zero;
+            scene.Settings.Viscosity = 0;
+            return scene;
+        }
+
+        // n^3 particles on a lattice of the given spacing around the box centre, particle k moving with
+        // velocity(x_k - centre, k).
+        static void AddLattice(FluidScene scene, int n, float spacing, Func<Vector3, int, Vector3> velocity)
+        {
+            int k = 0;
+            for (int z = 0; z < n; z++)
+            for (int y = 0; y < n; y++)
+            for (int x = 0; x < n; x++, k++)
+            {
+                Vector3 offset = (new Vector3(x, y, z) - new Vector3(0.5f * (n - 1))) * spacing;
+                scene.Particles.Add(new FluidParticle(new Vector3(0.5f) + offset, velocity(offset, k)));
+            }
+        }
+
+        static Vector3 AtRest(Vector3 offset, int k) => Vector3.Zero;
+
+        // Each particle its own velocity of about 0.3 m/s, so that no Jacobi round can overshoot everywhere.
+        static Vector3 Wobble(int k) => 0.3f * new Vector3(MathF.Sin(1.3f * k), MathF.Cos(2.1f * k), MathF.Sin(0.7f * k + 1));
+
+        // The volume fraction rho~_i and the compression rate D rho~_i / Dt of methods.md, Dfsph steps 1 and 2,
+        // recomputed here from the kernel and the walls for particles at x moving with v.
+        static (double[] volume, double[] rate) VolumeAndRate(Double3[] x, Double3[] v, Box box)
+        {
+            var kernel = new CubicSpline(H);
+            double volumeOfOne = (double)Spacing * Spacing * Spacing;
+            var volume = new double[x.Length];
+            var rate = new double[x.Length];
+            for (int i = 0; i < x.Length; i++)
+            {
+                var (wallVolume, wallGradient) = ContainerWalls.Sum(x[i], box, H);
+                volume[i] = wallVolume;
+                rate[i] = Double3.Dot(v[i], wallGradient);
+                for (int j = 0; j < x.Length; j++)
+                {
+                    Double3 xij = x[i] - x[j];
+                    double r = xij.Length;
+                    volume[i] += volumeOfOne * kernel.W(r);
+                    rate[i] += volumeOfOne * Double3.Dot(v[i] - v[j], kernel.Gradient(xij, r));
+                }
+            }
+            return (volume, rate);
+        }
+
+        // The velocity change of methods.md's apply, -(sum_j V (K_i + K_j) grad W_ij + K_i G_b), for K per particle.
+        static Double3[] PressureVelocityChange(Double3[] x, double[] k, Box box)
+        {
+            var kernel = new CubicSpline(H);
+            double volumeOfOne = (double)Spacing * Spacing * Spacing;
+            var dv = new Double3[x.Length];
+            for (int i = 0; i < x.Length; i++)
+            {
+                dv[i] = -k[i] * ContainerWalls.Sum(x[i], box, H).Gradient;
+                for (int j = 0; j < x.Length; j++)
+                {
+                    Double3 xij = x[i] - x[j];
+                    dv[i] -= volumeOfOne * (k[i] + k[j]) * kernel.Gradient(xij, xij.Length);
+                }
+            }
+            return dv;
+        }
+
+        static double MeanCompression(DfsphReference r, double restDensity) => r.Densities.Average(d => Math.Max(d / restDensity - 1, 0));
+
+        [Test]
+        public void ALoneParticleFallsFreely()
+        {
+            // No neighbours and no walls: D_i = 0, so F_i = 0 and no solve touches it (without the guard,
+            // c = 0 * infinity would be NaN). Symplectic Euler: v_n = n g dt, x_n = x_0 + g dt^2 n (n + 1) / 2.
+            FluidScene scene = Scene(new Box(Vector3.Zero, Vector3.One));
+            scene.Settings.AdaptiveTimeStep = false;
+            scene.Settings.TimeStep = 0.001f;
+            scene.Particles.Add(new FluidParticle(new Vector3(0.5f, 0.9f, 0.5f)));
+            var reference = new DfsphReference(scene);
+            reference.Step(100);
+            double dt = scene.Settings.TimeStep, g = scene.Settings.Gravity.Y;
+            Assert.That(reference.LastTimeStep, Is.EqualTo(dt));
+            Assert.That(reference.Velocities[0].Y, Is.EqualTo(100 * g * dt).Within(1e-12));
+            Assert.That(reference.Positions[0].Y, Is.EqualTo(0.9f + g * dt * dt * 100 * 101 / 2).Within(1e-12));
+            Assert.That(reference.Velocities[0].X, Is.EqualTo(0.0));
+            Assert.That(reference.Pressures[0], Is.EqualTo(0.0));
+            Assert.That(reference.Kappa[0], Is.EqualTo(0.0));
+            Assert.That(reference.KappaV[0], Is.EqualTo(0.0));
+        }
+
+        [Test]
+        public void AFreeFallingBlockNeedsOnlyTheFewestIterations()
+        {
+            // Far from the walls every particle moves alike (v_ij = 0) and no lattice sum exceeds 1: there is
+            // nothing to correct, so both solves stop after their minimum and the block falls as one particle.
+            FluidScene scene = OpenScene();
+            scene.Settings.Gravity = new Vector3(0, -9.81f, 0);
+            AddLattice(scene, 5, Spacing, AtRest);
+            var reference = new DfsphReference(scene);
+            double time = 0;
+            for (int step = 0; step < 3; step++)
+            {
+                reference.Step();
+                time += reference.LastTimeStep;
+                Assert.That(reference.DivergenceIterations, Is.EqualTo(scene.Settings.Dfsph.MinDivergenceIterations));
+                Assert.That(reference.DensityIterations, Is.EqualTo(scene.Settings.Dfsph.MinDensityIterations));
+                Assert.That(reference.DensityError, Is.EqualTo(0.0));
+                Assert.That(reference.DivergenceError, Is.EqualTo(0.0));
+            }
+            Assert.That(reference.Densities.Max(), Is.LessThan(scene.Settings.RestDensity));
+            Assert.That(reference.Pressures.Max(), Is.EqualTo(0.0));
+            foreach (Double3 v in reference.Velocities)
+                Assert.That(v.Y, Is.EqualTo(-9.81f * time).Within(1e-12));
+        }
+
+        [Test]
+        public void TheConstantDensitySolveRemovesACompressionAndKeepsMomentum()
+        {
+            // A 5^3 lattice at 0.92 spacings (28 % compressed inside, 9 % on average), wobbling, no gravity: one
+            // step must leave velocities whose predicted density error, recomputed here, is the reported error
+            // and at most MaxDensityError. The symmetric correction (c_i + c_j) keeps the momentum.
+            FluidScene scene = OpenScene();
+            scene.Settings.Dfsph.MinDensityIterations = 0;
+            AddLattice(scene, 5, 0.92f * Spacing, (offset, k) => Wobble(k));
+            var reference = new DfsphReference(scene);
+            Double3[] start = reference.Positions.ToArray();
+            Double3 before = Double3.Zero;
+            foreach (Double3 v in reference.Velocities) before += v;
+            reference.Step();
+
+            DfsphSettings dfsph = scene.Settings.Dfsph;
+            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.GreaterThan(0.05));
+            Assert.That(reference.DensityIterations, Is.GreaterThan(0).And.LessThan(dfsph.MaxIterations));
+            Assert.That(reference.DensityError, Is.LessThanOrEqualTo(dfsph.MaxDensityError));
+
+            double dt = reference.LastTimeStep;
+            var (volume, rate) = VolumeAndRate(start, reference.Velocities, scene.Container);
+            double predicted = volume.Select((v, i) => Math.Max(v + dt * rate[i] - 1, 0)).Average();
+            // Jacobi rounds with c_i = r_i F_i overshoot (F_i counts i's own correction only), so here the
+            // solve ends with no particle predicted compressed at all: both are 0.
+            Assert.That(predicted, Is.EqualTo(reference.DensityError).Within(1e-12));
+
+            Double3 momentum = Double3.Zero;
+            foreach (Double3 v in reference.Velocities) momentum += v;
+            Assert.That(reference.Velocities.Max(v => v.Length), Is.GreaterThan(1));
+            Assert.That((momentum - before).Length, Is.LessThan(1e-12 * reference.Count));
+
+            // The solve holds the density to first order in dt: the compression that the step really left is
+            // a few times the prediction, not the 9 % it started from.
+            reference.Step();
+            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.LessThan(0.01));
+        }
+
+        [Test]
+        public void TheDivergenceSolveRemovesACompressionRate()
+        {
+            // A 5^3 lattice at rest spacing flowing inwards, v = -(5 / s) (x - centre) plus a wobble: the divergence-free solve
+            // must leave a compression rate whose error dt mean max(D rho~ / Dt, 0), recomputed here with
+            // the dt of the step before (TimeStep before the first), is the reported one and at most
+            // MaxDivergenceError. The density solve is set to do nothing, so the velocities after the step
+            // are those the divergence solve left.
+            FluidScene scene = OpenScene();
+            scene.Settings.Dfsph.MaxDensityError = 0.1f;
+            scene.Settings.Dfsph.MinDensityIterations = 0;
+            scene.Settings.Dfsph.MinDivergenceIterations = 0;
+            AddLattice(scene, 5, Spacing, (offset, k) => -5f * offset + Wobble(k));
+            var reference = new DfsphReference(scene);
+            Double3[] start = reference.Positions.ToArray();
+            reference.Step();
+
+            DfsphSettings dfsph = scene.Settings.Dfsph;
+            Assert.That(reference.DensityIterations, Is.EqualTo(0));
+            Assert.That(reference.DivergenceIterations, Is.GreaterThan(0).And.LessThan(dfsph.MaxIterations));
+            Assert.That(reference.DivergenceError, Is.GreaterThan(0).And.LessThanOrEqualTo(dfsph.MaxDivergenceError));
+
+            var (_, rate) = VolumeAndRate(start, reference.Velocities, scene.Container);
+            Assert.That(scene.Settings.TimeStep * rate.Average(e => Math.Max(e, 0)), Is.EqualTo(reference.DivergenceError).Within(1e-12));
+            Assert.That(reference.KappaV.Max(), Is.GreaterThan(0));
+        }
+
+        [Test]
+        public void TheWarmStartsAreThePressuresThatActed()
+        {
+            // Every apply is linear in c, so all of a step's applies, warm start included, add up to one apply
+            // with the stored sums: v_after = v_before - (sum_j V (K_i + K_j) grad W_ij + K_i G_b) with
+            // K = kappa^v + dt kappa. Checked on a first step from rest and on a second that starts warm.
+            FluidScene scene = OpenScene();
+            scene.Settings.Dfsph.WarmStart = 0.5f;
+            AddLattice(scene, 5, 0.92f * Spacing, AtRest);
+            var reference = new DfsphReference(scene);
+            for (int step = 0; step < 2; step++)
+            {
+                Double3[] x = reference.Positions.ToArray(), v = reference.Velocities.ToArray();
+                reference.Step();
+                double dt = reference.LastTimeStep;
+                double[] k = reference.KappaV.Select((kv, i) => kv + dt * reference.Kappa[i]).ToArray();
+                Double3[] dv = PressureVelocityChange(x, k, scene.Container);
+                double scale = reference.Velocities.Max(u => u.Length);
+                Assert.That(reference.Kappa.Max(), Is.GreaterThan(0), $"step {step}");
+                if (step == 1) Assert.That(reference.KappaV.Max(), Is.GreaterThan(0));
+                for (int i = 0; i < reference.Count; i++)
+                    Assert.That((reference.Velocities[i] - v[i] - dv[i]).Length, Is.LessThan(1e-9 * scale), $"step {step}, particle {i}");
+                for (int i = 0; i < reference.Count; i++)
+                    Assert.That(reference.Pressures[i], Is.EqualTo(reference.Kappa[i] * reference.Densities[i] * reference.Densities[i] / scene.Settings.RestDensity).Within(1e-9 * reference.Pressures.Max()));
+            }
+        }
+
+        [Test]
+        public void TheSolvesStartFromTheirWarmStarts()
+        {
+            // A free-falling block with nothing to correct, given warm starts by hand: each solve applies
+            // WarmStart times them first. Every later c is >= 0, so the stored sums never fall below that share,
+            // and the velocities change by the one apply of methods.md with K = kappa^v + dt kappa (plus dt g).
+            FluidScene scene = OpenScene();
+            scene.Settings.Gravity = new Vector3(0, -9.81f, 0);
+            scene.Settings.Dfsph.WarmStart = 0.5f;
+            AddLattice(scene, 5, Spacing, AtRest);
+            var reference = new DfsphReference(scene);
+            for (int i = 0; i < reference.Count; i++)
+            {
+                reference.KappaV[i] = 1e-3 * (1 + i % 3);
+                reference.Kappa[i] = 0.2 * (1 + i % 4);
+            }
+            double[] kappaV = reference.KappaV.ToArray(), kappa = reference.Kappa.ToArray();
+            Double3[] x = reference.Positions.ToArray();
+            reference.Step();
+
+            double dt = reference.LastTimeStep;
+            double[] k = reference.KappaV.Select((kv, i) => kv + dt * reference.Kappa[i]).ToArray();
+            Double3[] dv = PressureVelocityChange(x, k, scene.Container);
+            var fall = new Double3(0, dt * scene.Settings.Gravity.Y, 0);
+            double spread = reference.Velocities.Max(v => (v - fall).Length);
+            Assert.That(spread, Is.GreaterThan(0.01), "the warm starts push");
+            for (int i = 0; i < reference.Count; i++)
+            {
+                Assert.That(reference.KappaV[i], Is.GreaterThanOrEqualTo(0.5 * kappaV[i]));
+                Assert.That(reference.Kappa[i], Is.GreaterThanOrEqualTo(0.5 * kappa[i]));
+                Assert.That((reference.Velocities[i] - fall - dv[i]).Length, Is.LessThan(1e-9 * spread), $"particle {i}");
+            }
+        }
+
+        [Test]
+        public void ABlockOnTheFloorReachesRestDensity()
+        {
+            // 6^3 particles filling the floor of a box twice their height (a free surface above), gravity on.
+            // Each step's solves must converge within MaxIterations, and a few steps later the mean compression
+            // is at most MaxDensityError. The block is not at rest: the walls start it 3 % compressed
+            // (methods.md, "Boundaries"), and the first steps push its surface up at about 2 m/s.
+            FluidScene scene = Scene(new Box(Vector3.Zero, new Vector3(6 * Spacing, 12 * Spacing, 6 * Spacing)));
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(6 * Spacing))));
+            var reference = new DfsphReference(scene);
+            DfsphSettings dfsph = scene.Settings.Dfsph;
+            for (int step = 0; step < 8; step++)
+            {
+                reference.Step();
+                TestContext.WriteLine($"step {step}: dt {reference.LastTimeStep:G3}, divergence {reference.DivergenceIterations} ({reference.DivergenceError:G3}), " +
+                    $"density {reference.DensityIterations} ({reference.DensityError:G3}), compression {MeanCompression(reference, scene.Settings.RestDensity):G3}, " +
+                    $"max speed {reference.Velocities.Max(v => v.Length):G3}, penetrations {reference.Penetrations}");
+                Assert.That(reference.DensityIterations, Is.LessThan(dfsph.MaxIterations));
+                Assert.That(reference.DensityError, Is.LessThanOrEqualTo(dfsph.MaxDensityError));
+                Assert.That(reference.DivergenceIterations, Is.LessThan(dfsph.MaxIterations));
+                Assert.That(reference.DivergenceError, Is.LessThanOrEqualTo(dfsph.MaxDivergenceError));
+            }
+            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.LessThanOrEqualTo(dfsph.MaxDensityError));
+        }
+    }
+}
