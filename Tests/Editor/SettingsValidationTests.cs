@@ -178,7 +178,7 @@ namespace Rill.Sph.Tests
         [TestCase("WarmStart", 1.5f)]
         public void EveryDfsphParameterOutsideItsRangeIsNamed(string parameter, float value)
         {
-            var settings = new FluidSettings();
+            FluidSettings settings = FluidSettings.Water();
             typeof(DfsphSettings).GetField(parameter).SetValue(settings.Dfsph, value);
             SettingsProblem problem = settings.Validate().Single();
             Assert.That(problem.Parameter, Is.EqualTo("Dfsph." + parameter));
@@ -191,7 +191,7 @@ namespace Rill.Sph.Tests
         [Test]
         public void IterationCountsMustBeOrdered()
         {
-            var settings = new FluidSettings();
+            FluidSettings settings = FluidSettings.Water();
             settings.Dfsph.MaxIterations = 3;
             settings.Dfsph.MinDensityIterations = 5;
             Assert.That(settings.Validate().Single().Parameter, Is.EqualTo("Dfsph.MinDensityIterations"));

@@ -11,7 +11,7 @@ namespace Rill.Sph.Tests
         // A 1 m box around a cluster at its centre: no wall is within h of any particle.
         static FluidScene OpenScene()
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Settings = FluidSettings.Water() };
             scene.Settings.Method = PressureMethod.Wcsph;
             scene.Settings.Gravity = Vector3.Zero;
             return scene;
@@ -84,7 +84,7 @@ namespace Rill.Sph.Tests
         {
             // A block at rest density has its free surface and its corners below rho0: the Tait equation
             // would pull there, the clamp keeps p >= 0.
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.2f, 0.2f, 0.2f)), Jitter = 0.2f };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.2f, 0.2f, 0.2f)), Jitter = 0.2f, Settings = FluidSettings.Water() };
             scene.Settings.Method = PressureMethod.Wcsph;
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.1f, 0.1f, 0.1f))));
             var reference = new WcsphReference(scene);
@@ -102,7 +102,7 @@ namespace Rill.Sph.Tests
         {
             // No neighbours and no walls: no pressure, a = g, and the adaptive step is lambda h / (c + |v|),
             // the smallest of the limits for c = 30 m/s (the acceleration limit is 0.016 s, TimeStep 0.004 s).
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, Vector3.One), Settings = FluidSettings.Water() };
             scene.Settings.Method = PressureMethod.Wcsph;
             scene.Particles.Add(new FluidParticle(new Vector3(0.5f, 0.9f, 0.5f)));
             var reference = new WcsphReference(scene);

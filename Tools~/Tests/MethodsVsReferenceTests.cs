@@ -12,7 +12,7 @@ namespace Rill.Sph.Tests.Host
         // A block against the floor and two walls, so every wall term and the free surface take part.
         static FluidScene Block(PressureMethod method, NeighbourSort sort = NeighbourSort.Counting)
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.16f, 0.2f, 0.12f)), Jitter = 0.1f, Seed = 5 };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.16f, 0.2f, 0.12f)), Jitter = 0.1f, Seed = 5, Settings = FluidSettings.Water() };
             scene.Settings.Method = method;
             scene.Settings.Sort = sort;
             scene.Settings.ParticleSpacing = 0.02f;

@@ -15,6 +15,9 @@ namespace Rill.Sph.Core
         /// <summary>Warm start of the constant-density solve, kappa_i (m^2/s^2): what the GPU keeps in Positions.w.</summary>
         public readonly double[] Kappa;
 
+        /// <summary>The divergence-free solve's sum of every c it applied in the last step (m^2/s): its impulse, not a warm start.</summary>
+        public readonly double[] KappaV;
+
         /// <summary>Half of each Jacobi correction of the constant-density solve (RELAXATION of Dfsph.compute).</summary>
         public const double Relaxation = 0.5;
 
@@ -27,6 +30,7 @@ namespace Rill.Sph.Core
         {
             dfsph = Settings.Dfsph;
             Kappa = new double[Count];
+            KappaV = new double[Count];
             volumes = new double[Count];
             factors = new double[Count];
             corrections = new double[Count];
@@ -51,7 +55,7 @@ namespace Rill.Sph.Core
             ComputeDensityAndFactor();
 
             if (dfsph.DivergenceSolve)
-                (DivergenceIterations, DivergenceError) = Solve(null, divergence: true, LastTimeStep);
+                (DivergenceIterations, DivergenceError) = Solve(KappaV, divergence: true, LastTimeStep);
             else
                 (DivergenceIterations, DivergenceError) = (0, 0);
 
@@ -102,13 +106,14 @@ namespace Rill.Sph.Core
 
         // Steps 2 and 6: Jacobi iterations of Bender & Koschier 2017, alg. 2 (divergence) and alg. 3 (density).
         // Returns the applies after the warm start and the error of the last residual. The density solve
-        // starts from WarmStart times kappa and ends with kappa the sum of every c applied, the next step's
-        // warm start; the divergence-free solve starts cold (kappa null).
+        // starts from WarmStart times kappa; the divergence-free solve starts cold. Either ends with kappa the
+        // sum of every c it applied; the density solve's is the next step's warm start.
         (int iterations, double error) Solve(double[] kappa, bool divergence, double dt)
         {
             if (divergence)
             {
                 Array.Clear(corrections, 0, Count);
+                Array.Clear(kappa, 0, Count);
             }
             else
             {
@@ -127,9 +132,8 @@ namespace Rill.Sph.Core
                 if ((error <= tolerance && iterations >= minimum) || iterations >= dfsph.MaxIterations)
                     return (iterations, error);
                 Apply(divergence ? 1 : dt);
-                if (!divergence)
-                    for (int i = 0; i < Count; i++)
-                        kappa[i] += corrections[i];
+                for (int i = 0; i < Count; i++)
+                    kappa[i] += corrections[i];
             }
         }
 
