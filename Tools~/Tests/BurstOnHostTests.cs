@@ -1,0 +1,49 @@
+using System;
+using NUnit.Framework;
+using Rill.Sph.Core;
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>
+    /// The Burst solver (Runtime/Burst, unchanged) on the executable stand-ins of Tools~/UnityRuntime,
+    /// beside the Vulkan solver: checks Tests/Runtime/BurstSolverTests cannot make, because Unity has
+    /// no second solver to hold the Burst one against in -nographics.
+    /// </summary>
+    public class BurstOnHostTests
+    {
+        [Test]
+        public void TheAdaptiveClockMatchesTheGpuSolvers()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings.AdaptiveTimeStep = true;
+            using var burst = new BurstFluidSolver(scene);
+            using var gpu = new FluidSolver(Gpu.Device, scene);
+            burst.Step(20);
+            gpu.Step(20);
+            TestContext.Progress.WriteLine($"20 adaptive substeps: Burst {burst.SimulatedTime * 1e3:0.000000} ms, Vulkan {gpu.SimulatedTime * 1e3:0.000000} ms");
+            Assert.That(gpu.SimulatedTime, Is.LessThan(20 * scene.Settings.TimeStep * 0.999), "the scene should make the adaptive step shorter than the fixed one");
+            Assert.That(burst.SimulatedTime, Is.EqualTo(gpu.SimulatedTime).Within(1e-5 * gpu.SimulatedTime));
+        }
+
+        [Test]
+        public void AFixedStepAdvancesTheClockByExactlyTheSubsteps()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            using var burst = new BurstFluidSolver(scene);
+            burst.Step(3);
+            burst.Step(4);
+            Assert.That(burst.StepCount, Is.EqualTo(7));
+            Assert.That(burst.SimulatedTime, Is.EqualTo(7.0 * scene.Settings.TimeStep).Within(1e-12));
+        }
+
+        [Test]
+        public void ItsArraysAreGoneAfterDispose()
+        {
+            var burst = new BurstFluidSolver(TestScenes.SettlingBlock());
+            var positions = burst.Positions;
+            burst.Dispose();
+            Assert.That(burst.Positions.IsCreated, Is.False);
+            Assert.Throws<ObjectDisposedException>(() => _ = positions[0], "a copy taken before Dispose");
+        }
+    }
+}

@@ -1,0 +1,33 @@
+// Unity.Mathematics 1.2, https://docs.unity3d.com/Packages/com.unity.mathematics@1.2/api/Unity.Mathematics.math.html
+// The functions the Burst solver calls, with Unity.Mathematics' semantics where they differ from
+// System.Math: min and max return x when y is NaN, and clamp is max(lower, min(upper, x)), so an
+// upper bound below the lower one gives the lower bound.
+namespace Unity.Mathematics
+{
+    public static class math
+    {
+        public static float3 float3(float x, float y, float z) => new float3(x, y, z);
+        public static float4 float4(float3 xyz, float w) => new float4(xyz.x, xyz.y, xyz.z, w);
+        public static int2 int2(int x, int y) => new int2(x, y);
+        public static int3 int3(int x, int y, int z) => new int3(x, y, z);
+
+        public static float min(float x, float y) => float.IsNaN(y) || x < y ? x : y;
+        public static float max(float x, float y) => float.IsNaN(y) || x > y ? x : y;
+
+        public static int clamp(int valueToClamp, int lowerBound, int upperBound)
+            => System.Math.Max(lowerBound, System.Math.Min(upperBound, valueToClamp));
+
+        public static int3 clamp(int3 valueToClamp, int3 lowerBound, int3 upperBound) => new int3(
+            clamp(valueToClamp.x, lowerBound.x, upperBound.x),
+            clamp(valueToClamp.y, lowerBound.y, upperBound.y),
+            clamp(valueToClamp.z, lowerBound.z, upperBound.z));
+
+        public static float dot(float3 x, float3 y) => x.x * y.x + x.y * y.y + x.z * y.z;
+
+        // In single precision: the double result rounded once, as Unity.Mathematics computes it.
+        public static float sqrt(float x) => (float)System.Math.Sqrt(x);
+
+        public static float floor(float x) => (float)System.Math.Floor(x);
+        public static float3 floor(float3 x) => new float3(floor(x.x), floor(x.y), floor(x.z));
+    }
+}

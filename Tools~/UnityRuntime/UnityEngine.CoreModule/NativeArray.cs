@@ -1,0 +1,107 @@
+// https://docs.unity3d.com/2022.3/Documentation/ScriptReference/Unity.Collections.NativeArray_1.html
+using System;
+using System.Runtime.CompilerServices;
+
+namespace Unity.Collections
+{
+    /// <summary>
+    /// A managed array behind Unity's NativeArray API, with the checks Unity's editor makes
+    /// (ENABLE_UNITY_COLLECTIONS_CHECKS): every copy of the struct shares one allocation, so a
+    /// dispose through any copy makes the others throw ObjectDisposedException, and each copy a job
+    /// holds knows its declared access and, in a parallel-for job, the only indices it may write.
+    /// </summary>
+    public struct NativeArray<T> : IDisposable, IJobContainer where T : struct
+    {
+        T[] items;
+        ContainerSafety safety;
+        JobAccess access;
+        string job;
+        int minIndex, maxIndex;
+
+        public NativeArray(int length, Allocator allocator, NativeArrayOptions options = NativeArrayOptions.ClearMemory)
+        {
+            if (allocator <= Allocator.None)
+                throw new ArgumentException($"allocator is {allocator}: it must be Temp, TempJob or Persistent", nameof(allocator));
+            if (length < 0)
+                throw new ArgumentOutOfRangeException(nameof(length), length, "Length must be >= 0");
+            if (RuntimeHelpers.IsReferenceOrContainsReferences<T>())
+                throw new InvalidOperationException($"{typeof(T)} used in NativeArray<{typeof(T)}> must be unmanaged (contain no managed types).");
+            // Managed arrays start zeroed, so UninitializedMemory reads zeros here, where Unity gives
+            // whatever the memory held: code that relies on either is wrong in Unity.
+            items = new T[length];
+            safety = new ContainerSafety(typeof(NativeArray<T>).ToString(), allocator);
+            access = JobAccess.MainThread;
+            job = null;
+            minIndex = 0;
+            maxIndex = length - 1;
+        }
+
+        public int Length => items?.Length ?? 0;
+
+        public bool IsCreated => items != null;
+
+        public T this[int index]
+        {
+            get
+            {
+                Check(index, write: false);
+                return items[index];
+            }
+            set
+            {
+                Check(index, write: true);
+                items[index] = value;
+            }
+        }
+
+        public void Dispose()
+        {
+            if (items == null)
+                throw new ObjectDisposedException("The NativeArray is already disposed.");
+            if (safety.Disposed)
+                throw new ObjectDisposedException($"The {safety.Name} has been deallocated, it is not allowed to access it");
+            if (access != JobAccess.MainThread)
+                throw new InvalidOperationException($"The {safety.Name} cannot be disposed inside the job {job}.");
+            safety.Dispose();
+            items = null;
+        }
+
+        ContainerSafety IJobContainer.Safety => safety;
+
+        object IJobContainer.ForJob(string jobName, JobAccess jobAccess, int min, int max)
+        {
+            NativeArray<T> copy = this;
+            copy.job = jobName;
+            copy.access = jobAccess;
+            copy.minIndex = min;
+            copy.maxIndex = max;
+            return copy;
+        }
+
+        void Check(int index, bool write)
+        {
+            if (items == null && safety == null)
+                throw new InvalidOperationException($"The {typeof(NativeArray<T>)} has not been allocated.");
+            if (index < minIndex || index > maxIndex)
+            {
+                if (index >= 0 && index < Length)
+                    throw new IndexOutOfRangeException(
+                        $"Index {index} is out of restricted IJobParallelFor range [{minIndex}...{maxIndex}] in the job {job}: " +
+                        "a parallel-for job may read and write only the indices it is executing, except through [ReadOnly] fields.");
+                throw new IndexOutOfRangeException($"Index {index} is out of range of '{Length}' Length.");
+            }
+            if (safety.Disposed)
+                throw new ObjectDisposedException($"The {safety.Name} has been deallocated, it is not allowed to access it");
+            switch (access)
+            {
+                case JobAccess.MainThread:
+                    safety.CheckMainThreadAccess(write);
+                    break;
+                case JobAccess.ReadOnly when write:
+                    throw new InvalidOperationException($"The {safety.Name} has been declared as [ReadOnly] in the job {job}, but you are writing to it.");
+                case JobAccess.WriteOnly when !write:
+                    throw new InvalidOperationException($"The {safety.Name} has been declared as [WriteOnly] in the job {job}, but you are reading from it.");
+            }
+        }
+    }
+}
