@@ -40,6 +40,8 @@ namespace Rill.Sph.Host.Vulkan
         readonly HashSet<VulkanBuffer> liveBuffers = new HashSet<VulkanBuffer>();
         internal readonly VulkanBuffer LooseConstants;
         public readonly ShaderCompiler Compiler;
+        /// <summary>The validation layer's report, when it is on; null otherwise.</summary>
+        public readonly VulkanValidation Validation;
         bool recording;
         int looseConstantOffset;
         bool disposed;
@@ -48,10 +50,12 @@ namespace Rill.Sph.Host.Vulkan
         public PhysicalDeviceType DeviceType { get; }
 
         /// <summary>Opens the preferred Vulkan device: $RILL_DEVICE (part of its name) if set, else a
-        /// discrete GPU, an integrated one, a virtual one, then a CPU implementation such as lavapipe.</summary>
-        public VulkanComputeDevice(ShaderCompiler compiler = null)
+        /// discrete GPU, an integrated one, a virtual one, then a CPU implementation such as lavapipe.
+        /// With validation (or RILL_VALIDATION set), under the Khronos validation layer.</summary>
+        public VulkanComputeDevice(ShaderCompiler compiler = null, VulkanValidation validation = null)
         {
             Compiler = compiler ?? new ShaderCompiler(ShaderCompiler.FindShaderDirectory(), ShaderCompiler.DefaultCacheDirectory());
+            Validation = validation ?? VulkanValidation.FromEnvironment();
             try
             {
                 Vk = Vk.GetApi();
@@ -72,7 +76,9 @@ namespace Rill.Sph.Host.Vulkan
                     ApiVersion = Vk.Version11,
                 };
                 var createInfo = new InstanceCreateInfo { SType = StructureType.InstanceCreateInfo, PApplicationInfo = &app };
+                Validation?.Prepare(Vk, &createInfo);
                 Check(Vk.CreateInstance(&createInfo, null, out instance), "vkCreateInstance");
+                Validation?.Attach(Vk, instance);
             }
             finally
             {
@@ -359,7 +365,9 @@ namespace Rill.Sph.Host.Vulkan
             Vk.DestroyFence(Device, fence, null);
             Vk.DestroyCommandPool(Device, commandPool, null);
             Vk.DestroyDevice(Device, null);
+            Validation?.Detach(Vk, instance);
             Vk.DestroyInstance(instance, null);
+            Validation?.Release();
             Vk.Dispose();
         }
     }

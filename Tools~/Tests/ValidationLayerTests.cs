@@ -1,0 +1,64 @@
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rill.Sph.Core;
+using Rill.Sph.Host.Vulkan;
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>
+    /// Two substeps of every kernel path under the Khronos validation layer with synchronization
+    /// validation, then also with GPU-assisted validation: any warning or error fails. Lavapipe runs
+    /// dispatches in order, so only the layer can show a barrier that a GPU would need; and without
+    /// robustBufferAccess an out-of-bounds read is undefined on a GPU, where lavapipe reads on.
+    /// 125 particles: the bitonic sort pads them to 128, so its padding threads run too.
+    /// </summary>
+    [TestFixture(false)]
+    [TestFixture(true)]
+    public class ValidationLayerTests
+    {
+        readonly bool gpuAssisted;
+        VulkanComputeDevice device;
+
+        public ValidationLayerTests(bool gpuAssisted) => this.gpuAssisted = gpuAssisted;
+
+        [OneTimeSetUp]
+        public void Open() => device = new VulkanComputeDevice(Gpu.Device.Compiler, new VulkanValidation(gpuAssisted));
+
+        [OneTimeTearDown]
+        public void Close()
+        {
+            device?.Dispose();
+            Assert.That(device?.Validation.Messages, Is.Empty, "while the device was destroyed");
+        }
+
+        [TestCaseSource(nameof(EveryKernelPath))]
+        public void EveryKernelPathPassesTheValidationLayer(NeighbourSort sort, bool adaptive, bool viscous)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.2f, 0.2f, 0.2f)) };
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.1f, 0.1f, 0.1f))));
+            scene.Settings.Sort = sort;
+            scene.Settings.AdaptiveTimeStep = adaptive;
+            if (!viscous)
+                scene.Settings.Viscosity = 0;
+            int before = device.Validation.Messages.Count;
+            using (var solver = new FluidSolver(device, scene))
+            {
+                Assert.That(solver.ParticleCount, Is.EqualTo(125));
+                solver.Step(2);
+                solver.ReadState();
+                solver.CountNeighbours();
+                _ = solver.SimulatedTime;
+            }
+            Assert.That(device.Validation.Messages.Skip(before), Is.Empty);
+        }
+
+        static IEnumerable<TestCaseData> EveryKernelPath()
+        {
+            foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
+            foreach (bool adaptive in new[] { false, true })
+                yield return new TestCaseData(sort, adaptive, !adaptive);
+        }
+    }
+}
