@@ -1,5 +1,4 @@
 using System;
-using System.Linq;
 using Rill.Sph.Core;
 using UnityEngine;
 
@@ -14,10 +13,6 @@ namespace Rill.Sph
 
         public ComputeShaderSolver(FluidScene scene, ComputeShader[] shaders)
         {
-            var missing = FluidSimulator.ShaderNames.Where(n => !shaders.Any(s => s != null && s.name == n)).ToList();
-            if (missing.Count > 0)
-                throw new InvalidOperationException(
-                    $"Compute Shaders is missing {string.Join(", ", missing)}: reset the Fluid Simulator component, or assign Packages/com.rill.sph/Runtime/Shaders/*.compute.");
             device = new UnityComputeDevice(shaders);
             try
             {

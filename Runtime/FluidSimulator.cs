@@ -39,12 +39,9 @@ namespace Rill.Sph
         [Tooltip("At most this many substeps per frame; real time needs 1 / (frame rate × time step), e.g. 42 at 60 Hz and 0.4 ms. Beyond the cap the fluid runs in slow motion instead of stalling the game.")]
         [SerializeField, Range(1, 128)] int maxSubstepsPerFrame = 32;
 
-        [Tooltip("The kernels of Runtime/Shaders; Reset fills them in.")]
-        [SerializeField] ComputeShader[] computeShaders = Array.Empty<ComputeShader>();
-
         IFluidSolver solver;
         bool built;
-        (Vector3 box, Vector3 min, Vector3 max, float jitter, uint seed, float spacing, FluidBackend backend, int shaders) builtFrom;
+        (Vector3 box, Vector3 min, Vector3 max, float jitter, uint seed, float spacing, FluidBackend backend) builtFrom;
         FluidSettingsAsset appliedAsset;
         FluidSettings applied, running;
         Quaternion appliedRotation;
@@ -100,8 +97,6 @@ namespace Rill.Sph
         void OnEnable() => Rebuild();
 
         void OnDisable() => Release();
-
-        void Reset() => computeShaders = FindPackageShaders();
 
         void Update()
         {
@@ -193,10 +188,10 @@ namespace Rill.Sph
         }
 
         // What the particles were built from: a change of any of these refills the box.
-        (Vector3, Vector3, Vector3, float, uint, float, FluidBackend, int) Describe()
+        (Vector3, Vector3, Vector3, float, uint, float, FluidBackend) Describe()
         {
             float spacing = settings != null ? settings.particleSpacing : DefaultSpacing;
-            return (BoxSize, fluidMin, fluidMax, jitter, seed, spacing, ChooseBackend(), computeShaders.Length);
+            return (BoxSize, fluidMin, fluidMax, jitter, seed, spacing, ChooseBackend());
         }
 
         static readonly float DefaultSpacing = new FluidSettings().ParticleSpacing;
@@ -204,9 +199,27 @@ namespace Rill.Sph
         // The busiest kernels, ScatterParticles and IntegrateAdaptive, bind nine storage buffers.
         const int StorageBuffersPerKernel = 9;
 
-        FluidBackend ChooseBackend() => backend != FluidBackend.Automatic ? backend
-            : SystemInfo.supportsComputeShaders && SystemInfo.maxComputeBufferInputsCompute >= StorageBuffersPerKernel
-                ? FluidBackend.ComputeShaders : FluidBackend.Burst;
+        FluidBackend ChooseBackend()
+        {
+            if (backend != FluidBackend.Automatic)
+                return backend;
+            if (!SystemInfo.supportsComputeShaders || SystemInfo.maxComputeBufferInputsCompute < StorageBuffersPerKernel)
+                return FluidBackend.Burst;
+            if (FluidShaders.Find(out string missing) != null)
+                return FluidBackend.ComputeShaders;
+            // Once per problem, not per frame: Describe() asks every Update.
+            if (missing != warnedMissing)
+            {
+                warnedMissing = missing;
+                Debug.LogWarning($"Fluid Simulator '{name}': {missing}, so it runs the Burst CPU solver instead of the compute shaders. Reinstall com.rill.sph to restore them.", this);
+            }
+            return FluidBackend.Burst;
+        }
+
+        static string warnedMissing;
+
+        static ComputeShader[] RequireShaders() => FluidShaders.Find(out string missing) ?? throw new InvalidOperationException(
+            $"the Compute Shaders backend needs the package's kernels, but {missing}. Reinstall com.rill.sph, or choose the Automatic or Burst backend.");
 
         void Rebuild()
         {
@@ -220,7 +233,7 @@ namespace Rill.Sph
             try
             {
                 solver = ChooseBackend() == FluidBackend.ComputeShaders
-                    ? new ComputeShaderSolver(scene, computeShaders)
+                    ? new ComputeShaderSolver(scene, RequireShaders())
                     : (IFluidSolver)new BurstSolver(scene);
             }
             // ArgumentException: Unity refuses a buffer, e.g. one larger than SystemInfo.maxGraphicsBufferSize.
@@ -267,21 +280,6 @@ namespace Rill.Sph
             solver?.Dispose();
             solver = null;
             built = false;
-        }
-
-        static ComputeShader[] FindPackageShaders()
-        {
-#if UNITY_EDITOR
-            var found = new List<ComputeShader>();
-            foreach (string shader in ShaderNames)
-            {
-                var asset = UnityEditor.AssetDatabase.LoadAssetAtPath<ComputeShader>($"Packages/com.rill.sph/Runtime/Shaders/{shader}.compute");
-                if (asset != null) found.Add(asset);
-            }
-            return found.ToArray();
-#else
-            return Array.Empty<ComputeShader>();
-#endif
         }
     }
 }

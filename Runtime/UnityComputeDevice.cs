@@ -30,8 +30,8 @@ namespace Rill.Sph
         {
             if (!shaders.TryGetValue(name, out ComputeShader shader))
                 throw new InvalidOperationException(
-                    $"The compute shader '{name}' is not assigned to the Fluid Simulator (it has: {string.Join(", ", shaders.Keys.OrderBy(k => k))}). " +
-                    $"Assign Packages/com.rill.sph/Runtime/Shaders/{name}.compute, or reset the component.");
+                    $"The compute shader '{name}' is not among those given to the device ({string.Join(", ", shaders.Keys.OrderBy(k => k))}): " +
+                    $"add Packages/com.rill.sph/Runtime/Shaders/{name}.compute to Resources/{FluidShaders.ResourcePath}.asset.");
             // Bindings live on the ComputeShader object, so each device binds its own copy: two
             // simulators sharing the asset would otherwise dispatch on each other's buffers.
             if (!loaded.TryGetValue(name, out UnityComputeShader copy))

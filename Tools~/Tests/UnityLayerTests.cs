@@ -60,7 +60,7 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
-        public void EveryFluidObjectAssignsEveryComputeShaderTheSolverLoads()
+        public void TheShaderResourceHoldsEveryComputeShaderTheSolverLoads()
         {
             var loaded = new SortedSet<string>();
             foreach (FluidScene scene in ScenesUsingEveryPass())
@@ -73,21 +73,25 @@ namespace Rill.Sph.Tests.Host
             var declared = new SortedSet<string>(Regex.Matches(names, @"""(\w+)""").Select(m => m.Groups[1].Value));
             Assert.That(declared, Is.EquivalentTo(loaded), "FluidSimulator.ShaderNames against what FluidSolver loads");
 
+            // Resources.Load finds the asset by its path below a Resources folder, without the extension.
+            string resourcePath = Regex.Match(File.ReadAllText(Path.Combine(Root, "Runtime/FluidShaders.cs")), @"ResourcePath = ""([^""]+)""").Groups[1].Value;
+            string asset = $"Runtime/Resources/{resourcePath}.asset";
+            Assert.That(File.Exists(Path.Combine(Root, asset)), asset);
+            string yaml = File.ReadAllText(Path.Combine(Root, asset));
+            Assert.That(Regex.Match(yaml, @"m_Script: \{fileID: 11500000, guid: (\w+)").Groups[1].Value, Is.EqualTo(MetaGuid("Runtime/FluidShaders.cs")), "the asset is a FluidShaders");
+
             var byGuid = declared.ToDictionary(n => MetaGuid($"Runtime/Shaders/{n}.compute"), n => n);
+            var guids = Regex.Matches(Regex.Match(yaml, @"shaders:\n((?:  - \{[^}]*\}\n)*)").Groups[1].Value, @"guid: (\w+)").Select(m => m.Groups[1].Value).ToList();
+            Assert.That(guids.Where(byGuid.ContainsKey).Select(g => byGuid[g]), Is.EquivalentTo(declared), asset);
+            Assert.That(guids.Count, Is.EqualTo(declared.Count), $"{asset}: only the solver's shaders");
+
+            // The per-component list this asset replaced would be dead data in a prefab or scene.
             var assets = new[] { "Runtime" }.Concat(Directory.GetDirectories(Path.Combine(Root, "Samples~")))
                 .SelectMany(d => Directory.GetFiles(Path.Combine(Root, d), "*.*", SearchOption.AllDirectories))
                 .Where(f => f.EndsWith(".prefab") || f.EndsWith(".unity")).ToList();
             Assert.That(assets, Is.Not.Empty);
-            foreach (string asset in assets)
-            {
-                foreach (Match list in Regex.Matches(File.ReadAllText(asset), @"computeShaders:\n((?:  - \{[^}]*\}\n)*)"))
-                {
-                    var guids = Regex.Matches(list.Groups[1].Value, @"guid: (\w+)").Select(m => m.Groups[1].Value).ToList();
-                    var assigned = new SortedSet<string>(guids.Where(byGuid.ContainsKey).Select(g => byGuid[g]));
-                    Assert.That(assigned, Is.EquivalentTo(declared), Path.GetRelativePath(Root, asset));
-                    Assert.That(guids.Count, Is.EqualTo(declared.Count), $"{Path.GetRelativePath(Root, asset)}: only the solver's shaders");
-                }
-            }
+            foreach (string file in assets)
+                Assert.That(File.ReadAllText(file), Does.Not.Contain("computeShaders:"), Path.GetRelativePath(Root, file));
         }
 
         // Both sorts, viscous and inviscid, fixed and adaptive steps: every kernel FluidSolver can dispatch.

@@ -60,6 +60,12 @@ namespace UnityEngine
     // Light.html
     public sealed class Light : Behaviour { }
 
+    // Resources.html (Resources.Load.html)
+    public sealed class Resources
+    {
+        public static T Load<T>(string path) where T : Object => throw null;
+    }
+
     // RenderSettings.html (RenderSettings-sun.html)
     public sealed class RenderSettings : Object
     {
