@@ -310,12 +310,12 @@ namespace Rill.Sph.Tests.Host
             }
         }
 
-        static HashSet<string> Dependencies(PackageTree tree)
+        static HashSet<string> Dependencies(PackageTree tree, string manifest = "package.json")
         {
             var names = new HashSet<string>(StringComparer.Ordinal);
             try
             {
-                using JsonDocument doc = JsonDocument.Parse(tree.Read("package.json"));
+                using JsonDocument doc = JsonDocument.Parse(tree.Read(manifest));
                 if (doc.RootElement.ValueKind == JsonValueKind.Object
                     && doc.RootElement.TryGetProperty("dependencies", out JsonElement deps) && deps.ValueKind == JsonValueKind.Object)
                     foreach (JsonProperty dep in deps.EnumerateObject()) names.Add(dep.Name);
@@ -330,8 +330,18 @@ namespace Rill.Sph.Tests.Host
         /// <summary>
         /// Rule 5: each asmdef is valid JSON named like its file, names are unique, and each reference (asmdef
         /// "references", asmref "reference") is an asmdef of the package (or of the same sample), by name or
-        /// "GUID:", or a known Unity assembly whose package the manifest depends on.
+        /// "GUID:", or a known Unity assembly whose package the manifest depends on. For a test assembly
+        /// (defineConstraints UNITY_INCLUDE_TESTS) that manifest is Packages/manifest.json, the project that
+        /// lists the package under "testables": package.json must not make every user's project install a
+        /// package only the tests need.
         /// </summary>
+        const string TestProjectManifest = "Packages/manifest.json";
+
+        static bool IsTestAssembly(JsonElement root) =>
+            root.ValueKind == JsonValueKind.Object && root.TryGetProperty("defineConstraints", out JsonElement constraints)
+            && constraints.ValueKind == JsonValueKind.Array
+            && constraints.EnumerateArray().Any(c => c.ValueKind == JsonValueKind.String && c.GetString() == "UNITY_INCLUDE_TESTS");
+
         public static List<string> AssemblyProblems(PackageTree tree)
         {
             var problems = new List<string>();
@@ -360,8 +370,12 @@ namespace Rill.Sph.Tests.Host
                         problems.Add($"{a.path}: assembly name '{a.name}' is also used by {string.Join(", ", group.Select(g => g.path).Where(p => p != a.path))}");
 
                 HashSet<string> dependencies = Dependencies(tree);
+                HashSet<string> testProject = Dependencies(tree, TestProjectManifest);
+                var usedByTests = new HashSet<string>(StringComparer.Ordinal);
+                var usedByRest = new HashSet<string>(StringComparer.Ordinal);
                 foreach (var (file, root) in parsed)
                 {
+                    bool tests = IsTestAssembly(root);
                     var references = new List<string>();
                     string key = file.EndsWith(".asmdef", StringComparison.Ordinal) ? "references" : "reference";
                     if (key == "reference")
@@ -388,13 +402,18 @@ namespace Rill.Sph.Tests.Host
                         if (local) continue;
                         if (!byGuid && KnownAssemblies.TryGetValue(id, out string package))
                         {
-                            if (!dependencies.Contains(package))
+                            (tests ? usedByTests : usedByRest).Add(package);
+                            if (tests && !testProject.Contains(package))
+                                problems.Add($"{file}: references {id}, but {TestProjectManifest} does not list {package}");
+                            else if (!tests && !dependencies.Contains(package))
                                 problems.Add($"{file}: references {id}, but package.json does not depend on {package}");
                             continue;
                         }
                         problems.Add($"{file}: reference '{reference}' is neither an assembly of the package installed with it nor a known Unity assembly");
                     }
                 }
+                foreach (string package in usedByTests.Where(p => dependencies.Contains(p) && !usedByRest.Contains(p)))
+                    problems.Add($"package.json: depends on {package}, which only the test assemblies use, so every project that installs the package gets it; list it in {TestProjectManifest} instead");
             }
             finally
             {

@@ -67,7 +67,9 @@ namespace Rill.Sph.Tests.Host
             G7 = "77777777777777777777777777777777", G8 = "88888888888888888888888888888888",
             G9 = "99999999999999999999999999999999", GA = "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa",
             GB = "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb", GC = "cccccccccccccccccccccccccccccccc",
-            GD = "dddddddddddddddddddddddddddddddd";
+            GD = "dddddddddddddddddddddddddddddddd", GE = "eeeeeeeeeeeeeeeeeeeeeeeeeeeeeee0",
+            GF = "fffffffffffffffffffffffffffffff0", G10 = "10101010101010101010101010101010",
+            G11 = "11011011011011011011011011011011";
 
         static string Meta(string guid) => $"fileFormatVersion: 2\nguid: {guid}\nDefaultImporter:\n  externalObjects: {{}}\n";
         static string Yaml(string body) => "%YAML 1.1\n%TAG !u! tag:unity3d.com,2011:\n--- !u!1 &1\n" + body;
@@ -99,6 +101,12 @@ namespace Rill.Sph.Tests.Host
             ["Samples~/A/Pool.mat.meta"] = Meta(G9),
             ["Samples~/A/Sample.A.asmdef"] = "{ \"name\": \"Sample.A\", \"references\": [ \"Rill.Sph\", \"Rill.Sph.Core\" ] }",
             ["Samples~/A/Sample.A.asmdef.meta"] = Meta(GA),
+            ["Tests.meta"] = Meta(GE),
+            ["Tests/Rill.Sph.Tests.asmdef"] = "{ \"name\": \"Rill.Sph.Tests\", \"references\": [ \"UnityEngine.TestRunner\", \"Rill.Sph\" ], \"defineConstraints\": [ \"UNITY_INCLUDE_TESTS\" ] }",
+            ["Tests/Rill.Sph.Tests.asmdef.meta"] = Meta(GF),
+            ["Packages.meta"] = Meta(G10),
+            ["Packages/manifest.json"] = "{ \"dependencies\": { \"com.unity.test-framework\": \"1.1.33\" }, \"testables\": [ \"com.rill.sph\" ] }",
+            ["Packages/manifest.json.meta"] = Meta(G11),
         };
 
         /// <summary>The sound package with one instance of each mistake the checks exist for.</summary>
@@ -117,7 +125,10 @@ namespace Rill.Sph.Tests.Host
             files["Runtime/Rill.Sph.asmdef"] = "{ \"name\": \"Rill.Sph\", \"references\": [ \"Unity.Collections\", \"Unity.Mystery\", \"Sample.A\", \"GUID:" + GA + "\" ] }";
             files["Editor/Rill.Sph.Editor.asmdef"] = "{ \"name\": \"Rill.Sph.Editors\", \"references\": [ \"Rill.Sph\" ] }";
             files["Editor/Rill.Sph.Editor.asmdef.meta"] = Meta("eeeeeeeeeeeeeeeeeeeeeeeeeeeeeeee");
-            files["package.json"] = Manifest.Replace("\"0.1.0\"", "\"0.1\"").Replace("\"2022.3\"", "\"2022\"")
+            // The tests' framework in package.json and not in the CI project's manifest, and a test-only package for every user.
+            files["Packages/manifest.json"] = "{ \"dependencies\": { }, \"testables\": [ \"com.rill.sph\" ] }";
+            files["package.json"] = Manifest.Replace("\"com.unity.mathematics\": \"1.2.6\"", "\"com.unity.mathematics\": \"1.2.6\", \"com.unity.test-framework\": \"1.1.33\"")
+                .Replace("\"0.1.0\"", "\"0.1\"").Replace("\"2022.3\"", "\"2022\"")
                 .Replace("\"path\": \"Samples~/A\" }", "\"path\": \"Samples~/A\" }, { \"displayName\": \"Gone\", \"path\": \"Samples~/Gone\" }, { \"displayName\": \"Rt\", \"description\": \"d\", \"path\": \"Runtime\" }");
             return PackageTree.InMemory(files);
         }
@@ -169,9 +180,11 @@ namespace Rill.Sph.Tests.Host
         public void AssemblyProblemsAreAllNamed()
         {
             List<string> problems = AssetIntegrity.AssemblyProblems(Broken());
-            Assert.That(problems, Has.Exactly(5).Items);
+            Assert.That(problems, Has.Exactly(7).Items);
             Assert.That(problems, Has.Some.Contains("name is 'Rill.Sph.Editors'").And.Some.Contains("does not depend on com.unity.collections")
-                .And.Some.Contains("'Unity.Mystery'").And.Some.Contains("'Sample.A'").And.Some.Contains("'GUID:" + GA + "'"));
+                .And.Some.Contains("'Unity.Mystery'").And.Some.Contains("'Sample.A'").And.Some.Contains("'GUID:" + GA + "'")
+                .And.Some.Contains("Packages/manifest.json does not list com.unity.test-framework")
+                .And.Some.StartWith("package.json: depends on com.unity.test-framework, which only the test assemblies use"));
         }
     }
 }
