@@ -109,7 +109,7 @@ namespace Rill.Sph.Tests.Host
             Assert.Throws<ObjectDisposedException>(() => copy[0] = 1);
             Assert.Throws<ObjectDisposedException>(() => copy.Dispose());
             Assert.Throws<ObjectDisposedException>(() => values.Dispose());
-            Assert.Throws<ObjectDisposedException>(() => default(NativeArray<float>).Dispose());
+            Assert.DoesNotThrow(() => default(NativeArray<float>).Dispose(), "Unity returns when nothing was allocated");
         }
 
         [Test]

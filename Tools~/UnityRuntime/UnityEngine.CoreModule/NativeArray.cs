@@ -54,10 +54,14 @@ namespace Unity.Collections
             }
         }
 
+        // As in 2022.3 and 6000.0: a never-allocated array disposes silently; a second Dispose, through
+        // this copy or another, throws.
         public void Dispose()
         {
+            if (safety == null)
+                return;
             if (items == null)
-                throw new ObjectDisposedException("The NativeArray is already disposed.");
+                throw new ObjectDisposedException($"The {safety.Name} has been deallocated, it is not allowed to access it");
             if (safety.Disposed)
                 throw new ObjectDisposedException($"The {safety.Name} has been deallocated, it is not allowed to access it");
             if (access != JobAccess.MainThread)
