@@ -23,21 +23,26 @@ concurrency:
   cancel-in-progress: true
 
 env:
-  # A 2022.3 LTS patch that has GameCI editor images; override with the repository
-  # variable RILL_UNITY_VERSION (no "auto": the host project is made by this workflow).
-  UNITY_VERSION: ${{ vars.RILL_UNITY_VERSION || '2022.3.62f3' }}
   PACKAGE_DIR: com.rill.sph
   HOST_DIR: RillHost
 
 jobs:
   unity:
-    name: Unity ${{ matrix.testMode }} (GitHub-hosted, no GPU)
+    name: Unity ${{ matrix.unityVersion }} ${{ matrix.testMode }} (GitHub-hosted, no GPU)
     runs-on: ubuntu-latest
     timeout-minutes: 60
+    env:
+      UNITY_VERSION: ${{ matrix.unityVersion }}
     strategy:
       fail-fast: false
       matrix:
         testMode: [editmode, playmode]
+        # The package's minimum (2022.3) and Unity 6 (6000.0), each an LTS patch picked to have
+        # GameCI editor images; the repository variables RILL_UNITY_VERSION and RILL_UNITY6_VERSION
+        # override them (no "auto": the host project is made by this workflow).
+        unityVersion:
+          - ${{ vars.RILL_UNITY_VERSION || '2022.3.62f3' }}
+          - ${{ vars.RILL_UNITY6_VERSION || '6000.0.23f1' }}
     steps:
       - name: Check for a Unity licence
         id: licence
@@ -107,7 +112,7 @@ jobs:
           artifactsPath: artifacts/${{ matrix.testMode }}
           customParameters: '-nographics -testCategory !GPU -perfTestResults /github/workspace/artifacts/${{ matrix.testMode }}/PerformanceTestResults.json'
           githubToken: ${{ secrets.GITHUB_TOKEN }}
-          checkName: Unity ${{ matrix.testMode }} test results
+          checkName: Unity ${{ matrix.unityVersion }} ${{ matrix.testMode }} test results
 
       - name: Collect performance results
         if: always() && steps.licence.outputs.ok == 'true'
@@ -133,7 +138,7 @@ jobs:
         if: always() && steps.licence.outputs.ok == 'true'
         uses: actions/upload-artifact@v4
         with:
-          name: unity-test-results-${{ matrix.testMode }}
+          name: unity-test-results-${{ matrix.unityVersion }}-${{ matrix.testMode }}
           path: artifacts/${{ matrix.testMode }}
           if-no-files-found: warn
 
@@ -141,7 +146,7 @@ jobs:
         if: always() && steps.licence.outputs.ok == 'true'
         uses: actions/upload-artifact@v4
         with:
-          name: unity-performance-results-${{ matrix.testMode }}
+          name: unity-performance-results-${{ matrix.unityVersion }}-${{ matrix.testMode }}
           path: perf/${{ matrix.testMode }}
           if-no-files-found: warn
 
