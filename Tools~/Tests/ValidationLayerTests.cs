@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using System.IO;
 using System.Linq;
 using System.Numerics;
 using NUnit.Framework;
@@ -59,6 +60,30 @@ namespace Rill.Sph.Tests.Host
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
             foreach (bool adaptive in new[] { false, true })
                 yield return new TestCaseData(sort, adaptive, !adaptive);
+        }
+    }
+
+    /// <summary>
+    /// The check above can fail: a kernel that reads past the end of a buffer, under the same
+    /// GPU-assisted validation, is reported. Without this, a layer that silently stopped
+    /// instrumenting shaders would pass every kernel path.
+    /// </summary>
+    public class GpuAssistedValidationTests
+    {
+        [Test]
+        public void AReadPastTheEndIsReported()
+        {
+            var compiler = new ShaderCompiler(Path.Combine(PackageRoot.Path, "Tools~/Tests/Shaders"), ShaderCompiler.DefaultCacheDirectory());
+            using var device = new VulkanComputeDevice(compiler, new VulkanValidation(gpuAssisted: true));
+            var shader = device.LoadShader("ReadsPastTheEnd");
+            int kernel = shader.FindKernel("ReadNext");
+            using var input = device.CreateBuffer(ComputeBufferKind.Structured, 64, 4);
+            using var output = device.CreateBuffer(ComputeBufferKind.Structured, 64, 4);
+            shader.SetBuffer(kernel, "Input", input);
+            shader.SetBuffer(kernel, "Output", output);
+            shader.Dispatch(kernel, 1, 1, 1);
+            output.GetData(new float[64]);
+            Assert.That(device.Validation.Messages, Has.Some.Contains("out of bounds"));
         }
     }
 }
