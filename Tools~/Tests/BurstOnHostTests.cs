@@ -11,17 +11,20 @@ namespace Rill.Sph.Tests.Host
     /// </summary>
     public class BurstOnHostTests
     {
-        [Test]
-        public void TheAdaptiveClockMatchesTheGpuSolvers()
+        // 9.81 m/s^2: the sound-speed and velocity limit sets the step; 3e4 m/s^2: the acceleration limit does.
+        [TestCase(-9.81f, 20)]
+        [TestCase(-3e4f, 5)]
+        public void TheAdaptiveClockMatchesTheGpuSolvers(float gravity, int substeps)
         {
             FluidScene scene = TestScenes.SettlingBlock();
             scene.Settings.AdaptiveTimeStep = true;
+            scene.Settings.Gravity = new System.Numerics.Vector3(0, gravity, 0);
             using var burst = new BurstFluidSolver(scene);
             using var gpu = new FluidSolver(Gpu.Device, scene);
-            burst.Step(20);
-            gpu.Step(20);
-            TestContext.Progress.WriteLine($"20 adaptive substeps: Burst {burst.SimulatedTime * 1e3:0.000000} ms, Vulkan {gpu.SimulatedTime * 1e3:0.000000} ms");
-            Assert.That(gpu.SimulatedTime, Is.LessThan(20 * scene.Settings.TimeStep * 0.999), "the scene should make the adaptive step shorter than the fixed one");
+            burst.Step(substeps);
+            gpu.Step(substeps);
+            TestContext.Progress.WriteLine($"{substeps} adaptive substeps at g = {gravity} m/s^2: Burst {burst.SimulatedTime * 1e3:0.000000} ms, Vulkan {gpu.SimulatedTime * 1e3:0.000000} ms");
+            Assert.That(gpu.SimulatedTime, Is.LessThan(substeps * scene.Settings.TimeStep * 0.999), "the scene should make the adaptive step shorter than the fixed one");
             Assert.That(burst.SimulatedTime, Is.EqualTo(gpu.SimulatedTime).Within(1e-5 * gpu.SimulatedTime));
         }
 
