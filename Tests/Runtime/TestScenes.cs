@@ -51,17 +51,12 @@ namespace Rill.Sph.Tests
             }
         }
 
-        /// <summary>The package's .compute assets; only the editor can load them by path.</summary>
+        /// <summary>The package's .compute assets, from the resource players load too.</summary>
         public static ComputeShader[] PackageShaders()
         {
-#if UNITY_EDITOR
-            return FluidSimulator.ShaderNames
-                .Select(n => UnityEditor.AssetDatabase.LoadAssetAtPath<ComputeShader>($"Packages/com.rill.sph/Runtime/Shaders/{n}.compute"))
-                .ToArray();
-#else
-            Assert.Ignore("The compute shaders are loaded from the package by path, which needs the editor.");
-            return null;
-#endif
+            ComputeShader[] shaders = FluidShaders.Find(out string missing);
+            if (shaders == null) Assert.Fail(missing);
+            return shaders;
         }
     }
 }
