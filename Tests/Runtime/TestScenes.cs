@@ -51,12 +51,17 @@ namespace Rill.Sph.Tests
             }
         }
 
-        /// <summary>The package's .compute assets, from the resource players load too.</summary>
+        /// <summary>The package's .compute assets, from the resource players load too (Unity only; the host runs the Burst tests).</summary>
         public static ComputeShader[] PackageShaders()
         {
+#if UNITY_EDITOR
             ComputeShader[] shaders = FluidShaders.Find(out string missing);
             if (shaders == null) Assert.Fail(missing);
             return shaders;
+#else
+            Assert.Ignore("The compute shaders come from the package's resource, which needs Unity.");
+            return null;
+#endif
         }
     }
 }
