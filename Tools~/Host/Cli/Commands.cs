@@ -14,9 +14,10 @@ namespace Rill.Sph.Host.Cli
     public static class Commands
     {
         public const string Usage =
-            "usage: rill demo [--out DIR] [--seconds S]\n" +
-            "       rill run SCENE.json [--steps N] [--out DIR] [--dump]\n" +
+            "usage: rill demo [--full] [--out DIR] [--seconds S]\n" +
+            "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie]\n" +
             "       rill bench [--out DIR] [--steps N] [--sizes N,N,...]\n" +
+            "       rill bench --render [--out DIR] [--sizes N,N,...] [--resolution WxH]\n" +
             "       rill validate [--out DIR] [--small] [--sweep]\n";
 
         public static int Execute(string[] args, TextWriter stdout, TextWriter stderr)
@@ -54,21 +55,25 @@ namespace Rill.Sph.Host.Cli
             long? steps = options.Long("--steps", 1, long.MaxValue);
             string outDir = options.String("--out") ?? "out/run";
             bool dump = options.Flag("--dump");
+            bool movie = options.Flag("--movie");
             options.ThrowIfUnused();
 
             SceneFile.Loaded scene = SceneFile.Load(scenePath);
-            return Simulate(scene, steps, outDir, dump, stdout);
+            return Simulate(scene, steps, outDir, dump, stdout, movie: movie);
         }
 
+        /// <summary>The sample that shows the splash in about a minute on a CPU (dam-break-demo.json),
+        /// or with --full the 16,000-particle dam break for its whole five seconds.</summary>
         static int Demo(Options options, TextWriter stdout)
         {
             string outDir = options.String("--out") ?? "out/demo";
             double? seconds = options.Double("--seconds", 1e-6, 1e6);
+            bool full = options.Flag("--full");
             options.ThrowIfUnused();
 
-            SceneFile.Loaded scene = SceneFile.Load(SamplePath("dam-break.json"));
+            SceneFile.Loaded scene = SceneFile.Load(SamplePath(full ? "dam-break.json" : "dam-break-demo.json"));
             if (seconds != null) scene.Duration = seconds.Value;
-            return Simulate(scene, null, outDir, dump: false, stdout, image: true);
+            return Simulate(scene, null, outDir, dump: false, stdout, image: true, movie: true);
         }
 
         public static string SamplePath(string file)
@@ -77,7 +82,7 @@ namespace Rill.Sph.Host.Cli
             return Path.Combine(shaders, "..", "..", "Samples~", "DamBreak", file);
         }
 
-        static int Simulate(SceneFile.Loaded scene, long? steps, string outDir, bool dump, TextWriter stdout, bool image = false)
+        static int Simulate(SceneFile.Loaded scene, long? steps, string outDir, bool dump, TextWriter stdout, bool image = false, bool movie = false)
         {
             Directory.CreateDirectory(outDir);
             using var device = new VulkanComputeDevice();
@@ -88,7 +93,32 @@ namespace Rill.Sph.Host.Cli
                 ? $"{scene.Duration} s in adaptive steps of at most {settings.TimeStep} s"
                 : $"{scene.Duration} s in steps of {settings.TimeStep} s"));
 
-            Simulation run = Simulation.Run(device, scene, steps);
+            Movie recorder = null;
+            Action<FluidSolver> observe = null;
+            if (movie)
+            {
+                double planned = steps != null ? steps.Value * settings.TimeStep : scene.Duration;
+                recorder = new Movie(device, scene, Path.Combine(outDir, "frames"), 1 + (int)Math.Round(planned * Movie.FramesPerSecond));
+                double nextFrame = 0;
+                observe = solver =>
+                {
+                    // The clock of a fixed step is exact; frames fall on the first step at or past each 1/30 s.
+                    if (solver.SimulatedTime < nextFrame - 1e-9) return;
+                    recorder.Capture(solver, settings.ParticleSpacing);
+                    nextFrame += 1.0 / Movie.FramesPerSecond;
+                };
+            }
+            Simulation run;
+            using (recorder)
+            {
+                run = Simulation.Run(device, scene, steps, showProgress: !movie, observe: observe);
+                if (recorder != null)
+                {
+                    recorder.Encode(Path.Combine(outDir, "movie.webp"), Path.Combine(outDir, "still.png"));
+                    stdout.WriteLine($"movie: {recorder.Frames} frames at {Movie.FramesPerSecond} per simulated second, {recorder.RenderSeconds:0.#} s to draw and write; " +
+                                     $"still at t = {recorder.StillTime:0.00} s (the water highest on the far wall)");
+                }
+            }
             string reportPath = Path.Combine(outDir, "report.json");
             Report.Write(reportPath, Report.Build(run, device, scene.Scene));
             if (dump) WriteCsv(Path.Combine(outDir, "particles.csv"), run.FinalState, scene.Scene.Settings);
@@ -104,7 +134,7 @@ namespace Rill.Sph.Host.Cli
             stdout.WriteLine($"NaN particles: {d.NanCount}, outside the container: {d.OutsideCount}");
             foreach (var k in run.KernelMillisecondsPerStep.OrderByDescending(k => k.Value))
                 stdout.WriteLine($"  {k.Key,-34} {k.Value,8:0.000} ms/step");
-            stdout.WriteLine($"wrote {reportPath}" + (dump ? ", particles.csv" : "") + (image ? ", side.png" : ""));
+            stdout.WriteLine($"wrote {reportPath}" + (dump ? ", particles.csv" : "") + (image ? ", side.png" : "") + (movie ? ", movie.webp, still.png" : ""));
 
             if (run.Failure != null)
             {
@@ -136,7 +166,7 @@ namespace Rill.Sph.Host.Cli
         readonly List<string> positional = new List<string>();
         readonly Dictionary<string, string> named = new Dictionary<string, string>();
         readonly HashSet<string> used = new HashSet<string>();
-        static readonly HashSet<string> Flags = new HashSet<string> { "--dump", "--small", "--sweep" };
+        static readonly HashSet<string> Flags = new HashSet<string> { "--dump", "--small", "--sweep", "--movie", "--full", "--render" };
 
         public Options(IEnumerable<string> args)
         {

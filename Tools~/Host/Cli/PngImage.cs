@@ -24,6 +24,25 @@ namespace Rill.Sph.Host.Cli
             }
         }
 
+        /// <summary>An image from RGBA bytes, row 0 at the top; alpha is dropped.</summary>
+        public static PngImage FromRgba(int width, int height, byte[] rgba)
+        {
+            var image = new PngImage(width, height, (0, 0, 0));
+            for (int i = 0; i < width * height; i++)
+            {
+                image.rgb[3 * i] = rgba[4 * i];
+                image.rgb[3 * i + 1] = rgba[4 * i + 1];
+                image.rgb[3 * i + 2] = rgba[4 * i + 2];
+            }
+            return image;
+        }
+
+        public (byte r, byte g, byte b) Get(int x, int y)
+        {
+            int i = 3 * (y * Width + x);
+            return (rgb[i], rgb[i + 1], rgb[i + 2]);
+        }
+
         public void Set(int x, int y, (byte r, byte g, byte b) c)
         {
             if ((uint)x >= Width || (uint)y >= Height) return;
@@ -33,10 +52,11 @@ namespace Rill.Sph.Host.Cli
             rgb[i + 2] = c.b;
         }
 
-        public void Save(string path)
+        /// <param name="fast">quicker, larger files: for frames that are only passed on to an encoder</param>
+        public void Save(string path, bool fast = false)
         {
             var raw = new MemoryStream();
-            using (var z = new ZLibStream(raw, CompressionLevel.Optimal, leaveOpen: true))
+            using (var z = new ZLibStream(raw, fast ? CompressionLevel.Fastest : CompressionLevel.Optimal, leaveOpen: true))
                 for (int y = 0; y < Height; y++)
                 {
                     z.WriteByte(0);

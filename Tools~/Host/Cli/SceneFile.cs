@@ -25,6 +25,31 @@ namespace Rill.Sph.Host.Cli
             public FluidScene Scene;
             /// <summary>Simulated seconds a plain run covers.</summary>
             public double Duration;
+            /// <summary>Where the movie and the pictures are seen from.</summary>
+            public CameraBlock Camera;
+        }
+
+        /// <summary>The scene's "camera": a perspective view of the box frame, and the light.</summary>
+        public sealed class CameraBlock
+        {
+            public Vector3 Position, Target;
+            public float FieldOfView = 40;
+            public int Width = 640, Height = 360;
+            public Vector3 LightDirection = new Vector3(0.3f, 1f, -0.5f);
+            /// <summary>FluidRenderer's subdivisions of the sphere mesh: 0 gives 20 triangles, each step four times more.</summary>
+            public int Subdivisions = 1;
+
+            /// <summary>In front of the box (−z, as a Unity camera looks along +z), a little above, the whole box in view.</summary>
+            public static CameraBlock Default(Box container)
+            {
+                Vector3 centre = (container.Min + container.Max) / 2, size = container.Size;
+                float distance = 0.85f * MathF.Max(size.X, 1.8f * size.Y) + size.Z / 2;
+                return new CameraBlock
+                {
+                    Position = centre + new Vector3(0.1f * size.X, 0.45f * distance, -distance),
+                    Target = centre - new Vector3(0, 0.05f * size.Y, 0),
+                };
+            }
         }
 
         public static Loaded Load(string path)
@@ -47,7 +72,7 @@ namespace Rill.Sph.Host.Cli
         public static Loaded Parse(JsonElement root, string defaultName, string where)
         {
             var reader = new Reader(where);
-            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "jitter", "seed", "settings");
+            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "jitter", "seed", "settings", "camera");
             var scene = new FluidScene();
             var loaded = new Loaded { Name = defaultName, Scene = scene, Duration = 1.0 };
 
@@ -87,6 +112,8 @@ namespace Rill.Sph.Host.Cli
             if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
             if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
             if (root.TryGetProperty("settings", out JsonElement settings)) ReadSettings(reader, settings, scene.Settings);
+            loaded.Camera = CameraBlock.Default(scene.Container);
+            if (root.TryGetProperty("camera", out JsonElement camera)) ReadCamera(reader, camera, loaded.Camera);
 
             if (double.IsNaN(loaded.Duration) || double.IsInfinity(loaded.Duration) || loaded.Duration <= 0)
                 throw new UsageException($"{where}: duration = {loaded.Duration}: must be a finite number of seconds > 0");
@@ -94,6 +121,39 @@ namespace Rill.Sph.Host.Cli
             if (problems.Count > 0)
                 throw new UsageException($"{where}: invalid scene:\n  " + string.Join("\n  ", problems));
             return loaded;
+        }
+
+        static void ReadCamera(Reader reader, JsonElement e, CameraBlock c)
+        {
+            reader.Object(e, "camera", "position", "target", "fieldOfView", "resolution", "light", "subdivisions");
+            if (e.TryGetProperty("subdivisions", out JsonElement subdivisions))
+            {
+                uint n = reader.UInt(subdivisions, "camera.subdivisions");
+                if (n > 3) throw new UsageException($"{reader.Where}: 'camera.subdivisions' = {n}: must be in 0..3");
+                c.Subdivisions = (int)n;
+            }
+            if (e.TryGetProperty("position", out JsonElement position)) c.Position = reader.Vector(position, "camera.position");
+            if (e.TryGetProperty("target", out JsonElement target)) c.Target = reader.Vector(target, "camera.target");
+            if (e.TryGetProperty("light", out JsonElement light)) c.LightDirection = reader.Vector(light, "camera.light");
+            if (e.TryGetProperty("fieldOfView", out JsonElement fov))
+            {
+                c.FieldOfView = (float)reader.Number(fov, "camera.fieldOfView");
+                if (!(c.FieldOfView >= 1 && c.FieldOfView <= 170))
+                    throw new UsageException($"{reader.Where}: 'camera.fieldOfView' = {c.FieldOfView}: must be in [1, 170] degrees");
+            }
+            if (e.TryGetProperty("resolution", out JsonElement resolution))
+            {
+                if (resolution.ValueKind != JsonValueKind.Array || resolution.GetArrayLength() != 2)
+                    throw new UsageException($"{reader.Where}: 'camera.resolution' must be an array of 2 integers [width, height]");
+                c.Width = (int)reader.UInt(resolution[0], "camera.resolution[0]");
+                c.Height = (int)reader.UInt(resolution[1], "camera.resolution[1]");
+                if (c.Width < 16 || c.Width > 3840 || c.Height < 16 || c.Height > 2160)
+                    throw new UsageException($"{reader.Where}: 'camera.resolution' = [{c.Width}, {c.Height}]: each must be in 16..3840 (width) and 16..2160 (height)");
+            }
+            if ((c.Target - c.Position).Length() < 1e-6f)
+                throw new UsageException($"{reader.Where}: 'camera.position' and 'camera.target' are the same point");
+            if (c.LightDirection.Length() < 1e-6f)
+                throw new UsageException($"{reader.Where}: 'camera.light' = [0, 0, 0]: must be a direction towards the light, not zero");
         }
 
         static void ReadSettings(Reader reader, JsonElement e, FluidSettings s)

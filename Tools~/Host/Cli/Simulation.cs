@@ -32,9 +32,11 @@ namespace Rill.Sph.Host.Cli
 
         /// <summary>
         /// Runs the given number of substeps, or with the adaptive time step until the scene's duration
-        /// is simulated, sampling the diagnostics about samples times; stops early on NaN.
+        /// is simulated, sampling the diagnostics about samples times; stops early on NaN. `observe` sees
+        /// the solver before the first step and after each one (the movie takes its frames there).
         /// </summary>
-        public static Simulation Run(VulkanComputeDevice device, SceneFile.Loaded scene, long? steps, int samples = 50, bool showProgress = true)
+        public static Simulation Run(VulkanComputeDevice device, SceneFile.Loaded scene, long? steps, int samples = 50, bool showProgress = true,
+            Action<FluidSolver> observe = null)
         {
             var result = new Simulation { SceneName = scene.Name };
             using var solver = new FluidSolver(device, scene.Scene);
@@ -45,6 +47,7 @@ namespace Rill.Sph.Host.Cli
             long sampleEvery = Math.Max(1, planned / Math.Max(samples, 1));
             var progress = new Progress("step", planned);
 
+            observe?.Invoke(solver);
             device.Flush();
             device.ResetTimings();
             var wall = Stopwatch.StartNew();
@@ -55,6 +58,7 @@ namespace Rill.Sph.Host.Cli
                 solver.Step();
                 device.Flush();
                 result.StepMilliseconds.Add(clock.Elapsed.TotalMilliseconds);
+                observe?.Invoke(solver);
 
                 bool done = byTime ? s % 25 == 0 && solver.SimulatedTime >= scene.Duration : s == planned;
                 if (s % sampleEvery == 0 || done)

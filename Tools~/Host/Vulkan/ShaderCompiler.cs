@@ -85,7 +85,7 @@ namespace Rill.Sph.Host.Vulkan
             var args = new List<string> { "-D", "-V", "-S", stage, "-e", kernel.Name, "--auto-map-bindings", "-I" + ShaderDirectory };
             args.AddRange(kernel.Defines.Select(d => "-D" + d));
 
-            string key = Hash(GlslangVersion.Value + string.Join("\n", args) + "\n" + SourceWithIncludes(path, new HashSet<string>()));
+            string key = Hash(GlslangVersion.Value + string.Join("\n", args) + "\n" + SourceWithIncludes(path, new[] { ShaderDirectory }, new HashSet<string>()));
             string cached = Path.Combine(CacheDirectory, $"{shaderName}.{kernel.Name}.{key}.spv");
             if (File.Exists(cached))
                 return File.ReadAllBytes(cached);
@@ -100,17 +100,45 @@ namespace Rill.Sph.Host.Vulkan
             return File.ReadAllBytes(cached);
         }
 
+        /// <summary>
+        /// SPIR-V of one stage of a drawing program (Tools~/Host/Graphics): HLSL text whose includes are
+        /// looked up in includeDirectories, every resource in descriptor set `set`, so that the vertex and
+        /// fragment stages, compiled apart, never claim the same binding.
+        /// </summary>
+        public byte[] CompileStage(string label, string source, string stage, string entryPoint, IReadOnlyList<string> includeDirectories, int set)
+        {
+            Directory.CreateDirectory(CacheDirectory);
+            string sourceKey = Hash(source);
+            string sourcePath = Path.Combine(CacheDirectory, $"{label}.{sourceKey}.hlsl");
+            if (!File.Exists(sourcePath)) File.WriteAllText(sourcePath, source);
+
+            var args = new List<string> { "-D", "-V", "-S", stage, "-e", entryPoint, "--auto-map-bindings", "--resource-set-binding", stage, set.ToString(), "-fhlsl_functionality1" };
+            args.AddRange(includeDirectories.Select(d => "-I" + d));
+            string key = Hash(GlslangVersion.Value + string.Join("\n", args) + "\n" + SourceWithIncludes(sourcePath, includeDirectories, new HashSet<string>()));
+            string cached = Path.Combine(CacheDirectory, $"{label}.{entryPoint}.{key}.spv");
+            if (File.Exists(cached))
+                return File.ReadAllBytes(cached);
+
+            string output = cached + "." + Environment.ProcessId + ".tmp";
+            args.Add("-o");
+            args.Add(output);
+            args.Add(sourcePath);
+            Run("glslangValidator", args, $"{label} {stage} stage {entryPoint}");
+            File.Move(output, cached, overwrite: true);
+            return File.ReadAllBytes(cached);
+        }
+
         /// <summary>The text of a file followed by that of every file it includes, recursively.</summary>
-        string SourceWithIncludes(string path, HashSet<string> seen)
+        static string SourceWithIncludes(string path, IReadOnlyList<string> includeDirectories, HashSet<string> seen)
         {
             if (!seen.Add(Path.GetFullPath(path))) return "";
             string text = File.ReadAllText(path);
             var all = new StringBuilder(text);
             foreach (Match m in Include.Matches(text))
             {
-                string included = Path.Combine(Path.GetDirectoryName(path), m.Groups[1].Value);
-                if (!File.Exists(included)) included = Path.Combine(ShaderDirectory, m.Groups[1].Value);
-                if (File.Exists(included)) all.Append('\n').Append(SourceWithIncludes(included, seen));
+                string included = new[] { Path.GetDirectoryName(path) }.Concat(includeDirectories)
+                    .Select(d => Path.Combine(d, m.Groups[1].Value)).FirstOrDefault(File.Exists);
+                if (included != null) all.Append('\n').Append(SourceWithIncludes(included, includeDirectories, seen));
             }
             return all.ToString();
         }

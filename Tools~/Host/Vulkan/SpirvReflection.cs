@@ -13,6 +13,8 @@ namespace Rill.Sph.Host.Vulkan
         /// <summary>A cbuffer (uniform block) rather than a structured buffer.</summary>
         public bool IsConstantBuffer;
         public bool IsReadOnly;
+        /// <summary>A Texture2D or a SamplerState of a drawing program, rather than a buffer.</summary>
+        public bool IsImage, IsSampler;
         /// <summary>Element stride of a structured buffer; 0 for a cbuffer.</summary>
         public int ArrayStride;
         /// <summary>Members of a cbuffer with their byte offsets, in declaration order.</summary>
@@ -28,8 +30,13 @@ namespace Rill.Sph.Host.Vulkan
         public string EntryPoint = "";
         public (int x, int y, int z) LocalSize;
         public readonly List<SpirvBinding> Bindings = new List<SpirvBinding>();
+        /// <summary>Vertex inputs by location, with their HLSL semantics where compiled with -fhlsl_functionality1.</summary>
+        public readonly List<(int location, string semantic)> Inputs = new List<(int, string)>();
 
         const uint Magic = 0x07230203;
+        const int OpTypeImage = 25, OpTypeSampler = 26, OpDecorateString = 5632;
+        const int DecorationLocation = 30, DecorationUserSemantic = 5635;
+        const int StorageUniformConstant = 0, StorageInput = 1;
         const int OpName = 5, OpMemberName = 6, OpEntryPoint = 15, OpExecutionMode = 16, OpTypeRuntimeArray = 29,
             OpTypeStruct = 30, OpTypePointer = 32, OpVariable = 59, OpDecorate = 71, OpMemberDecorate = 72;
         const int DecorationBlock = 2, DecorationBufferBlock = 3, DecorationArrayStride = 6, DecorationNonWritable = 24,
@@ -53,6 +60,9 @@ namespace Rill.Sph.Host.Vulkan
             var memberReadOnly = new HashSet<(uint, uint)>();
             var structMembers = new Dictionary<uint, uint[]>();
             var runtimeArrays = new HashSet<uint>();
+            var images = new HashSet<uint>();
+            var samplers = new HashSet<uint>();
+            var semantics = new Dictionary<uint, string>();
             var pointers = new Dictionary<uint, uint>();
             var variables = new List<(uint id, uint pointer, int storage)>();
             var module = new SpirvReflection();
@@ -76,6 +86,11 @@ namespace Rill.Sph.Host.Vulkan
                         if (w[2] == ExecutionModeLocalSize) module.LocalSize = ((int)w[3], (int)w[4], (int)w[5]);
                         break;
                     case OpTypeRuntimeArray: runtimeArrays.Add(w[1]); break;
+                    case OpTypeImage: images.Add(w[1]); break;
+                    case OpTypeSampler: samplers.Add(w[1]); break;
+                    case OpDecorateString:
+                        if (w[2] == DecorationUserSemantic) semantics[w[1]] = ReadString(w.Slice(3));
+                        break;
                     case OpTypeStruct: structMembers[w[1]] = w.Slice(2).ToArray(); break;
                     case OpTypePointer: pointers[w[1]] = w[3]; break;
                     case OpVariable: variables.Add((w[2], w[1], (int)w[3])); break;
@@ -92,6 +107,17 @@ namespace Rill.Sph.Host.Vulkan
 
             foreach (var (id, pointer, storage) in variables)
             {
+                if (storage == StorageInput && decorations.TryGetValue((id, DecorationLocation), out uint location))
+                    module.Inputs.Add(((int)location, semantics.GetValueOrDefault(id, "")));
+                if (storage == StorageUniformConstant && (images.Contains(pointers[pointer]) || samplers.Contains(pointers[pointer])))
+                    module.Bindings.Add(new SpirvBinding
+                    {
+                        Name = names.GetValueOrDefault(id, ""),
+                        Set = (int)decorations.GetValueOrDefault((id, DecorationDescriptorSet)),
+                        Binding = (int)decorations.GetValueOrDefault((id, DecorationBinding)),
+                        IsImage = images.Contains(pointers[pointer]),
+                        IsSampler = samplers.Contains(pointers[pointer]),
+                    });
                 if (storage != StorageUniform && storage != StorageBuffer) continue;
                 uint type = pointers[pointer];
                 if (!structMembers.TryGetValue(type, out uint[] members)) continue;

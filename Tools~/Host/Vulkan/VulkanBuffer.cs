@@ -36,7 +36,9 @@ namespace Rill.Sph.Host.Vulkan
                 SType = StructureType.BufferCreateInfo,
                 Size = Size,
                 Usage = BufferUsageFlags.StorageBufferBit | BufferUsageFlags.UniformBufferBit |
-                        BufferUsageFlags.TransferSrcBit | BufferUsageFlags.TransferDstBit,
+                        BufferUsageFlags.TransferSrcBit | BufferUsageFlags.TransferDstBit |
+                        // The graphics path draws from the same buffers: meshes, and the arguments of indirect draws.
+                        BufferUsageFlags.VertexBufferBit | BufferUsageFlags.IndexBufferBit | BufferUsageFlags.IndirectBufferBit,
                 SharingMode = SharingMode.Exclusive,
             };
             VulkanComputeDevice.Check(vk.CreateBuffer(device.Device, &info, null, out Handle), "vkCreateBuffer");

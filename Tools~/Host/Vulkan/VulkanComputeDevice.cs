@@ -39,6 +39,11 @@ namespace Rill.Sph.Host.Vulkan
         readonly Dictionary<string, KernelTiming> timings = new Dictionary<string, KernelTiming>();
         readonly HashSet<VulkanBuffer> liveBuffers = new HashSet<VulkanBuffer>();
         internal readonly VulkanBuffer LooseConstants;
+        /// <summary>The queue the graphics path (Tools~/Host/Graphics) submits to after the kernels' work.</summary>
+        internal Queue Queue => queue;
+        internal uint QueueFamily => queueFamily;
+        /// <summary>Whether the chosen queue family also draws (true of lavapipe and of GPUs' first family).</summary>
+        internal bool QueueDraws { get; }
         public readonly ShaderCompiler Compiler;
         bool recording;
         int looseConstantOffset;
@@ -79,7 +84,8 @@ namespace Rill.Sph.Host.Vulkan
                 SilkMarshal.Free(appName);
             }
 
-            physicalDevice = ChoosePhysicalDevice(out PhysicalDeviceProperties properties, out queueFamily, out timestampsValid);
+            physicalDevice = ChoosePhysicalDevice(out PhysicalDeviceProperties properties, out queueFamily, out timestampsValid, out bool draws);
+            QueueDraws = draws;
             Name = SilkMarshal.PtrToString((IntPtr)properties.DeviceName);
             DeviceType = properties.DeviceType;
             timestampPeriodNs = properties.Limits.TimestampPeriod;
@@ -286,7 +292,7 @@ namespace Rill.Sph.Host.Vulkan
         /// <summary>Buffers created by CreateBuffer and not yet disposed.</summary>
         public int LiveBufferCount => liveBuffers.Count;
 
-        PhysicalDevice ChoosePhysicalDevice(out PhysicalDeviceProperties chosenProperties, out uint family, out bool timestamps)
+        PhysicalDevice ChoosePhysicalDevice(out PhysicalDeviceProperties chosenProperties, out uint family, out bool timestamps, out bool draws)
         {
             uint count = 0;
             Check(Vk.EnumeratePhysicalDevices(instance, &count, null), "vkEnumeratePhysicalDevices");
@@ -297,6 +303,7 @@ namespace Rill.Sph.Host.Vulkan
                 Check(Vk.EnumeratePhysicalDevices(instance, &count, p), "vkEnumeratePhysicalDevices");
 
             string wanted = Environment.GetEnvironmentVariable("RILL_DEVICE");
+            var queueDraws = new Dictionary<IntPtr, bool>();
             var candidates = new List<(PhysicalDevice device, PhysicalDeviceProperties props, uint family, bool timestamps, int rank)>();
             foreach (PhysicalDevice device in devices)
             {
@@ -320,6 +327,7 @@ namespace Rill.Sph.Host.Vulkan
                         _ => 3,
                     };
                     candidates.Add((device, props, i, families[i].TimestampValidBits > 0 && props.Limits.TimestampComputeAndGraphics, rank));
+                    queueDraws[device.Handle] = (families[i].QueueFlags & QueueFlags.GraphicsBit) != 0;
                     break;
                 }
             }
@@ -331,6 +339,7 @@ namespace Rill.Sph.Host.Vulkan
             chosenProperties = best.props;
             family = best.family;
             timestamps = best.timestamps;
+            draws = queueDraws[best.device.Handle];
             return best.device;
         }
 

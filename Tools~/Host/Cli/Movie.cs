@@ -1,0 +1,135 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Numerics;
+using Rill.Sph.Core;
+using Rill.Sph.Host.Graphics;
+using Rill.Sph.Host.Vulkan;
+using Silk.NET.Vulkan;
+
+namespace Rill.Sph.Host.Cli
+{
+    /// <summary>
+    /// Frames of a run drawn by the render shaders at a fixed simulated frame rate, encoded as an animated
+    /// WebP by img2webp (Debian: webp), which GitHub shows inline. Also keeps the still where the
+    /// splash climbs highest up the far wall.
+    /// </summary>
+    public sealed class Movie : IDisposable
+    {
+        public const int FramesPerSecond = 30;
+
+        readonly GraphicsContext context;
+        readonly ParticleSpheres spheres;
+        readonly RenderTexture colour, depth;
+        readonly HostCamera camera;
+        readonly string framesDirectory;
+        readonly Box container;
+        readonly Progress progress;
+        int frames;
+        Vector4[] positions;
+        float bestSplash = float.NegativeInfinity;
+        public int StillFrame { get; private set; } = -1;
+        public double StillTime { get; private set; }
+        public double RenderSeconds { get; private set; }
+
+        public Movie(VulkanComputeDevice device, SceneFile.Loaded scene, string framesDirectory, int plannedFrames)
+        {
+            context = new GraphicsContext(device);
+            spheres = new ParticleSpheres(context, scene.Camera.Subdivisions);
+            SceneFile.CameraBlock c = scene.Camera;
+            camera = new HostCamera { Position = c.Position, Target = c.Target, FieldOfView = c.FieldOfView };
+            spheres.LightDirection = Vector3.Normalize(c.LightDirection);
+            colour = context.CreateTexture(c.Width, c.Height, Format.R8G8B8A8Srgb);
+            depth = context.CreateTexture(c.Width, c.Height, Format.D32Sfloat);
+            container = scene.Scene.Container;
+            this.framesDirectory = framesDirectory;
+            if (Directory.Exists(framesDirectory)) Directory.Delete(framesDirectory, recursive: true);
+            Directory.CreateDirectory(framesDirectory);
+            progress = new Progress("frame", plannedFrames);
+        }
+
+        public int Frames => frames;
+
+        /// <summary>Draws the solver's particles as they are now and writes the frame.</summary>
+        public void Capture(FluidSolver solver, float spacing)
+        {
+            var clock = Stopwatch.StartNew();
+            Render(solver, spacing).Save(FramePath(frames), fast: true);
+            TrackSplash(solver);
+            frames++;
+            RenderSeconds += clock.Elapsed.TotalSeconds;
+            progress.Report(frames, $"t = {solver.SimulatedTime:0.000} s");
+        }
+
+        public PngImage Render(FluidSolver solver, float spacing)
+        {
+            context.SetCamera(camera, colour.Width, colour.Height);
+            context.SetRenderTarget(new[] { colour }, depth);
+            context.ClearRenderTarget(Background);
+            spheres.Draw(context, solver.Positions, solver.Velocities, solver.ParticleCount, spacing, Matrix4x4.Identity);
+            context.Submit();
+            return PngImage.FromRgba(colour.Width, colour.Height, context.ReadBytes(colour));
+        }
+
+        /// <summary>A light grey backdrop, in linear values for the sRGB target.</summary>
+        public static readonly Vector4 Background = Colour.Linear(new Vector3(0.93f, 0.93f, 0.91f));
+
+        /// <summary>The moment to show in a still: the water highest in the far quarter of the box.</summary>
+        void TrackSplash(FluidSolver solver)
+        {
+            if (positions == null || positions.Length != solver.ParticleCount) positions = new Vector4[solver.ParticleCount];
+            solver.Positions.GetData(positions);
+            float farX = container.Min.X + 0.75f * container.Size.X, top = float.NegativeInfinity;
+            foreach (Vector4 p in positions)
+                if (p.X > farX && p.Y > top) top = p.Y;
+            if (StillFrame < 0 || top > bestSplash)
+            {
+                bestSplash = top;
+                StillFrame = frames;
+                StillTime = solver.SimulatedTime;
+            }
+        }
+
+        string FramePath(int i) => Path.Combine(framesDirectory, $"frame{i:D4}.png");
+
+        /// <summary>Encodes the frames as an animated WebP that loops, and copies the still.</summary>
+        public void Encode(string moviePath, string stillPath)
+        {
+            if (frames == 0) throw new InvalidOperationException("no frames to encode");
+            var args = new List<string> { "-loop", "0", "-lossy", "-q", "70", "-m", "4", "-d", (1000 / FramesPerSecond).ToString() };
+            args.AddRange(Enumerable.Range(0, frames).Select(FramePath));
+            args.Add("-o");
+            args.Add(moviePath);
+            Run("img2webp", args);
+            if (StillFrame >= 0) File.Copy(FramePath(StillFrame), stillPath, overwrite: true);
+        }
+
+        static void Run(string program, IEnumerable<string> args)
+        {
+            var info = new ProcessStartInfo(program) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+            foreach (string a in args) info.ArgumentList.Add(a);
+            Process process;
+            try
+            {
+                process = Process.Start(info);
+            }
+            catch (System.ComponentModel.Win32Exception e)
+            {
+                throw new InvalidOperationException($"{program} is not installed (apt-get install webp): {e.Message}");
+            }
+            var stderr = process.StandardError.ReadToEndAsync();
+            process.StandardOutput.ReadToEnd();
+            process.WaitForExit();
+            if (process.ExitCode != 0)
+                throw new InvalidOperationException($"{program} failed: {stderr.Result}");
+        }
+
+        public void Dispose()
+        {
+            spheres.Dispose();
+            context.Dispose();
+        }
+    }
+}

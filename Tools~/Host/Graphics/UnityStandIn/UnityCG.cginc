@@ -1,0 +1,17 @@
+// The host's stand-in for Unity's UnityCG.cginc: only the built-in values Rill's shaders use, as plain
+// uniforms that Tools~/Host/Graphics sets by name, as Unity sets its built-ins per camera. The host
+// uses D3D's clip-space conventions (y up, depth 0 at the near plane, not reversed), made so in Vulkan
+// by a viewport of negative height.
+#ifndef RILL_UNITY_STAND_IN
+#define RILL_UNITY_STAND_IN
+
+float4x4 unity_MatrixVP;
+float4x4 unity_MatrixV;
+float4x4 glstate_matrix_projection;
+float4 _ScreenParams;   // width, height, 1 + 1/width, 1 + 1/height
+
+#define UNITY_MATRIX_VP unity_MatrixVP
+#define UNITY_MATRIX_V unity_MatrixV
+#define UNITY_MATRIX_P glstate_matrix_projection
+
+#endif

@@ -1,0 +1,164 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rill.Sph.Core;
+using Rill.Sph.Host.Graphics;
+using Silk.NET.Vulkan;
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>
+    /// The render shaders, compiled from the .shader files Unity imports, draw a known particle layout
+    /// on the host; the picture is checked against the camera's own maths.
+    /// </summary>
+    public class RenderTests
+    {
+        const int Width = 480, Height = 360;
+        const float Spacing = 0.2f, SphereRadius = 0.5f * Spacing;
+        static readonly Vector3[] Three = { new Vector3(-0.5f, 0, 0), new Vector3(0.45f, 0.3f, 0), new Vector3(0.1f, -0.35f, 0.5f) };
+
+        GraphicsContext context;
+        ParticleSpheres spheres;
+        RenderTexture colour, depth;
+        readonly HostCamera camera = new HostCamera { Position = new Vector3(0, 0, -3), Target = Vector3.Zero, FieldOfView = 40 };
+
+        [OneTimeSetUp]
+        public void Open()
+        {
+            context = new GraphicsContext(Gpu.Device);
+            // Finely split, so that the outline is within a twentieth of a pixel of the sphere's.
+            // White, so that brightness is the shading alone.
+            spheres = new ParticleSpheres(context, subdivisions: 3) { SlowColor = Vector3.One, FastColor = Vector3.One };
+            colour = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            depth = context.CreateTexture(Width, Height, Format.D32Sfloat);
+        }
+
+        [OneTimeTearDown]
+        public void Close()
+        {
+            spheres?.Dispose();
+            context?.Dispose();
+        }
+
+        static readonly Vector4 Background = new Vector4(0.2f, 0.3f, 0.1f, 1);
+
+        byte[] Draw(Vector3[] centres, Vector3 light)
+        {
+            using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, centres.Length, 16);
+            using IComputeBuffer velocities = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, centres.Length, 16);
+            positions.SetData(centres.Select(c => new Vector4(c, 0)).ToArray());
+            velocities.SetData(new Vector4[centres.Length]);
+            spheres.LightDirection = light;
+            context.SetCamera(camera, Width, Height);
+            context.SetRenderTarget(new[] { colour }, depth);
+            context.ClearRenderTarget(Background);
+            spheres.Draw(context, positions, velocities, centres.Length, Spacing, Matrix4x4.Identity);
+            context.Submit();
+            return context.ReadBytes(colour);
+        }
+
+        static bool IsBackground(byte[] rgba, int x, int y, (byte r, byte g, byte b) background)
+        {
+            int i = 4 * (y * Width + x);
+            return rgba[i] == background.r && rgba[i + 1] == background.g && rgba[i + 2] == background.b;
+        }
+
+        static float Luminance(byte[] rgba, int x, int y)
+        {
+            int i = 4 * (y * Width + x);
+            return 0.2126f * rgba[i] + 0.7152f * rgba[i + 1] + 0.0722f * rgba[i + 2];
+        }
+
+        (byte, byte, byte) BackgroundBytes(byte[] rgba) => (rgba[0], rgba[1], rgba[2]);
+
+        [Test]
+        public void EachSphereLandsWhereTheCameraPutsIt()
+        {
+            byte[] image = Draw(Three, new Vector3(-1, 0, 0));
+            var background = BackgroundBytes(image);
+            foreach (Vector3 centre in Three)
+            {
+                var (px, py, _) = camera.WorldToPixel(centre, Width, Height);
+                float radius = camera.ProjectedRadius(centre, SphereRadius, Height);
+                int row = (int)py, column = (int)px;
+                // Extents along the row and the column through the expected centre, to pixel centres.
+                int left = column, right = column, top = row, bottom = row;
+                while (!IsBackground(image, left - 1, row, background)) left--;
+                while (!IsBackground(image, right + 1, row, background)) right++;
+                while (!IsBackground(image, column, top - 1, background)) top--;
+                while (!IsBackground(image, column, bottom + 1, background)) bottom++;
+                string where = $"sphere at {centre}: expected centre ({px:0.0}, {py:0.0}) px, radius {radius:0.0} px";
+                Assert.That((left + right + 1) / 2f, Is.EqualTo(px).Within(1), where + $", columns {left}..{right}");
+                Assert.That((top + bottom + 1) / 2f, Is.EqualTo(py).Within(1), where + $", rows {top}..{bottom}");
+                Assert.That((right - left + 1) / 2f, Is.EqualTo(radius).Within(1), where + $", columns {left}..{right}");
+                Assert.That((bottom - top + 1) / 2f, Is.EqualTo(radius).Within(1), where + $", rows {top}..{bottom}");
+            }
+        }
+
+        [Test]
+        public void TheLitSideIsBrighter()
+        {
+            byte[] fromLeft = Draw(Three, new Vector3(-1, 0, 0));
+            foreach (Vector3 centre in Three)
+            {
+                var (px, py, _) = camera.WorldToPixel(centre, Width, Height);
+                float r = 0.6f * camera.ProjectedRadius(centre, SphereRadius, Height);
+                Assert.That(Luminance(fromLeft, (int)(px - r), (int)py), Is.GreaterThan(Luminance(fromLeft, (int)(px + r), (int)py) + 20), $"sphere at {centre}, light from the left");
+            }
+            // Lit from the camera, the near hemisphere is brightest in the middle: the far one, drawn by a
+            // wrong winding or cull mode, would be darkest there.
+            byte[] headOn = Draw(Three, new Vector3(0, 0, -1));
+            foreach (Vector3 centre in Three)
+            {
+                var (px, py, _) = camera.WorldToPixel(centre, Width, Height);
+                float r = 0.8f * camera.ProjectedRadius(centre, SphereRadius, Height);
+                Assert.That(Luminance(headOn, (int)px, (int)py), Is.GreaterThan(Luminance(headOn, (int)(px + r), (int)py) + 20), $"sphere at {centre}, light from the camera");
+            }
+        }
+
+        [Test]
+        public void TheBackgroundIsUntouchedElsewhere()
+        {
+            byte[] image = Draw(Three, new Vector3(-1, 1, -1));
+            var background = BackgroundBytes(image);
+            var discs = Three.Select(c =>
+            {
+                var (x, y, _) = camera.WorldToPixel(c, Width, Height);
+                return (x, y, r: camera.ProjectedRadius(c, SphereRadius, Height) + 1.5f);
+            }).ToList();
+            int drawn = 0;
+            for (int y = 0; y < Height; y++)
+                for (int x = 0; x < Width; x++)
+                {
+                    bool inside = discs.Any(d => (x + 0.5f - d.x) * (x + 0.5f - d.x) + (y + 0.5f - d.y) * (y + 0.5f - d.y) <= d.r * d.r);
+                    if (!inside) Assert.That(IsBackground(image, x, y, background), $"pixel ({x}, {y}) outside every sphere was drawn on");
+                    else if (!IsBackground(image, x, y, background)) drawn++;
+                }
+            float expected = discs.Sum(d => MathF.PI * (d.r - 1.5f) * (d.r - 1.5f));
+            Assert.That(drawn, Is.EqualTo(expected).Within(0.1 * expected), "pixels drawn against the spheres' projected area");
+        }
+
+        [Test]
+        public void ABlockOfSpheresCoversItsOutlineWithoutGaps()
+        {
+            var block = new List<Vector3>();
+            for (int i = 0; i < 8; i++)
+                for (int j = 0; j < 8; j++)
+                    for (int k = 0; k < 8; k++)
+                        block.Add(new Vector3(-0.7f + i * Spacing, -0.7f + j * Spacing, -0.7f + k * Spacing));
+            // Overlapping spheres: touching ones leave gaps on the lattice's diagonals that the camera sees through.
+            spheres.Radius = 0.75f;
+            byte[] image = Draw(block.ToArray(), new Vector3(-1, 1, -1));
+            spheres.Radius = 0.5f;
+            var background = BackgroundBytes(image);
+            // The square between the front layer's outer centres: every pixel there is a sphere.
+            var (x0, y0, _) = camera.WorldToPixel(new Vector3(-0.7f, 0.7f, -0.7f), Width, Height);
+            var (x1, y1, _) = camera.WorldToPixel(new Vector3(0.7f, -0.7f, -0.7f), Width, Height);
+            for (int y = (int)MathF.Ceiling(y0); y < (int)y1; y++)
+                for (int x = (int)MathF.Ceiling(x0); x < (int)x1; x++)
+                    Assert.That(IsBackground(image, x, y, background), Is.False, $"pixel ({x}, {y}) inside the block shows the background");
+        }
+    }
+}
