@@ -10,7 +10,8 @@ namespace Rill.Sph.Tests.Host
 {
     /// <summary>
     /// What the host can check of the Unity layer without a Unity editor: it compiles against
-    /// stubs of the Unity API it uses, its render shader compiles for both stages, and the assets
+    /// stubs of the Unity API it uses, its render shader declares what the renderer sets (RenderShaderTests
+    /// compile and draw it), and the assets
     /// hand the solver every shader it asks for.
     /// </summary>
     public class UnityLayerTests
@@ -23,25 +24,6 @@ namespace Rill.Sph.Tests.Host
             // Runtime (as the editor and as a player build it), Editor, Tests/Runtime and the samples; warnings are errors.
             var (exitCode, output) = PackageRoot.Run("dotnet", "build", "Tools~/UnityCheck/UnityCheck.csproj", "-c", "Release", "-nologo", "-v", "quiet", "-clp:ErrorsOnly");
             Assert.That(exitCode, Is.EqualTo(0), output);
-        }
-
-        [TestCase("vert", "VertexMain")]
-        [TestCase("frag", "FragmentMain")]
-        public void TheParticleShaderCompilesForBothStages(string stage, string entryPoint)
-        {
-            string spirv = Path.Combine(Path.GetTempPath(), $"rill-particle-{Guid.NewGuid():N}.spv");
-            try
-            {
-                var compile = PackageRoot.Run("glslangValidator", "-D", "-V", "-S", stage, "-e", entryPoint, "-IRuntime/Shaders",
-                    "Tools~/Tests/Shaders/FluidParticleStages.hlsl", "-o", spirv);
-                Assert.That(compile.exitCode, Is.EqualTo(0), compile.output);
-                var validate = PackageRoot.Run("spirv-val", spirv);
-                Assert.That(validate.exitCode, Is.EqualTo(0), validate.output);
-            }
-            finally
-            {
-                File.Delete(spirv);
-            }
         }
 
         [Test]

@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using System.Text;
 using Rill.Sph.Core;
+using Rill.Sph.Host.Graphics;
 using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Cli
@@ -15,7 +16,7 @@ namespace Rill.Sph.Host.Cli
     {
         public const string Usage =
             "usage: rill demo [--full] [--out DIR] [--seconds S]\n" +
-            "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie]\n" +
+            "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]]\n" +
             "       rill bench [--out DIR] [--steps N] [--sizes N,N,...]\n" +
             "       rill bench --render [--out DIR] [--sizes N,N,...] [--resolution WxH]\n" +
             "       rill validate [--out DIR] [--small] [--sweep]\n";
@@ -56,10 +57,11 @@ namespace Rill.Sph.Host.Cli
             string outDir = options.String("--out") ?? "out/run";
             bool dump = options.Flag("--dump");
             bool movie = options.Flag("--movie");
+            RenderMode mode = Mode(options);
             options.ThrowIfUnused();
 
             SceneFile.Loaded scene = SceneFile.Load(scenePath);
-            return Simulate(scene, steps, outDir, dump, stdout, movie: movie);
+            return Simulate(scene, steps, outDir, dump, stdout, movie: movie, mode: mode);
         }
 
         /// <summary>The sample that shows the splash in about a minute on a CPU (dam-break-demo.json),
@@ -82,7 +84,19 @@ namespace Rill.Sph.Host.Cli
             return Path.Combine(shaders, "..", "..", "Samples~", "DamBreak", file);
         }
 
-        static int Simulate(SceneFile.Loaded scene, long? steps, string outDir, bool dump, TextWriter stdout, bool image = false, bool movie = false)
+        public static RenderMode Mode(Options options)
+        {
+            string mode = options.String("--mode") ?? "spheres";
+            return mode switch
+            {
+                "spheres" => RenderMode.Spheres,
+                "surface" => RenderMode.Surface,
+                _ => throw new UsageException($"--mode = '{mode}': must be spheres or surface"),
+            };
+        }
+
+        static int Simulate(SceneFile.Loaded scene, long? steps, string outDir, bool dump, TextWriter stdout, bool image = false, bool movie = false,
+            RenderMode mode = RenderMode.Spheres)
         {
             Directory.CreateDirectory(outDir);
             using var device = new VulkanComputeDevice();
@@ -98,7 +112,7 @@ namespace Rill.Sph.Host.Cli
             if (movie)
             {
                 double planned = steps != null ? steps.Value * settings.TimeStep : scene.Duration;
-                recorder = new Movie(device, scene, Path.Combine(outDir, "frames"), 1 + (int)Math.Round(planned * Movie.FramesPerSecond));
+                recorder = new Movie(device, scene, mode, Path.Combine(outDir, "frames"), 1 + (int)Math.Round(planned * Movie.FramesPerSecond));
                 double nextFrame = 0;
                 observe = solver =>
                 {

@@ -21,9 +21,8 @@ namespace Rill.Sph.Host.Cli
         public const int FramesPerSecond = 30;
 
         readonly GraphicsContext context;
-        readonly ParticleSpheres spheres;
-        readonly RenderTexture colour, depth;
-        readonly HostCamera camera;
+        readonly SceneView view;
+        readonly RenderMode mode;
         readonly string framesDirectory;
         readonly Box container;
         readonly Progress progress;
@@ -34,15 +33,11 @@ namespace Rill.Sph.Host.Cli
         public double StillTime { get; private set; }
         public double RenderSeconds { get; private set; }
 
-        public Movie(VulkanComputeDevice device, SceneFile.Loaded scene, string framesDirectory, int plannedFrames)
+        public Movie(VulkanComputeDevice device, SceneFile.Loaded scene, RenderMode mode, string framesDirectory, int plannedFrames)
         {
             context = new GraphicsContext(device);
-            spheres = new ParticleSpheres(context, scene.Camera.Subdivisions);
-            SceneFile.CameraBlock c = scene.Camera;
-            camera = new HostCamera { Position = c.Position, Target = c.Target, FieldOfView = c.FieldOfView };
-            spheres.LightDirection = Vector3.Normalize(c.LightDirection);
-            colour = context.CreateTexture(c.Width, c.Height, Format.R8G8B8A8Srgb);
-            depth = context.CreateTexture(c.Width, c.Height, Format.D32Sfloat);
+            view = Open(context, scene);
+            this.mode = mode;
             container = scene.Scene.Container;
             this.framesDirectory = framesDirectory;
             if (Directory.Exists(framesDirectory)) Directory.Delete(framesDirectory, recursive: true);
@@ -63,18 +58,23 @@ namespace Rill.Sph.Host.Cli
             progress.Report(frames, $"t = {solver.SimulatedTime:0.000} s");
         }
 
-        public PngImage Render(FluidSolver solver, float spacing)
+        /// <summary>The scene's camera and light over the host backdrop.</summary>
+        public static SceneView Open(GraphicsContext context, SceneFile.Loaded scene)
         {
-            context.SetCamera(camera, colour.Width, colour.Height);
-            context.SetRenderTarget(new[] { colour }, depth);
-            context.ClearRenderTarget(Background);
-            spheres.Draw(context, solver.Positions, solver.Velocities, solver.ParticleCount, spacing, Matrix4x4.Identity);
-            context.Submit();
-            return PngImage.FromRgba(colour.Width, colour.Height, context.ReadBytes(colour));
+            SceneFile.CameraBlock c = scene.Camera;
+            var camera = new HostCamera { Position = c.Position, Target = c.Target, FieldOfView = c.FieldOfView };
+            var view = new SceneView(context, camera, scene.Scene.Container, c.Width, c.Height, c.Subdivisions);
+            view.SetLight(c.LightDirection);
+            return view;
         }
 
-        /// <summary>A light grey backdrop, in linear values for the sRGB target.</summary>
-        public static readonly Vector4 Background = Colour.Linear(new Vector3(0.93f, 0.93f, 0.91f));
+        public PngImage Render(FluidSolver solver, float spacing) => Render(view, mode, solver, spacing);
+
+        public static PngImage Render(SceneView view, RenderMode mode, FluidSolver solver, float spacing)
+        {
+            view.Record(mode, solver.Positions, solver.Velocities, solver.ParticleCount, spacing);
+            return PngImage.FromRgba(view.Width, view.Height, view.Read());
+        }
 
         /// <summary>The moment to show in a still: the water highest in the far quarter of the box.</summary>
         void TrackSplash(FluidSolver solver)
@@ -128,7 +128,7 @@ namespace Rill.Sph.Host.Cli
 
         public void Dispose()
         {
-            spheres.Dispose();
+            view.Dispose();
             context.Dispose();
         }
     }

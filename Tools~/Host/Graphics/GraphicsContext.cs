@@ -119,17 +119,18 @@ namespace Rill.Sph.Host.Graphics
             inRenderPass = true;
         }
 
-        /// <summary>Clears every colour attachment of the render target to `colour` and the depth to the far plane.</summary>
-        public void ClearRenderTarget(Vector4 colour, bool depth = true)
+        /// <summary>Clears every colour attachment of the render target to `colour` (unless null) and the depth to the far plane.</summary>
+        public void ClearRenderTarget(Vector4? colour, bool depth = true)
         {
             RequireRenderPass();
-            int colours = targetKey.Split('|')[0].Split(',', StringSplitOptions.RemoveEmptyEntries).Length;
+            int colours = colour == null ? 0 : targetKey.Split('|')[0].Split(',', StringSplitOptions.RemoveEmptyEntries).Length;
             var clears = stackalloc ClearAttachment[colours + 1];
             int n = 0;
             for (int i = 0; i < colours; i++)
-                clears[n++] = new ClearAttachment(ImageAspectFlags.ColorBit, (uint)i, new ClearValue(new ClearColorValue(colour.X, colour.Y, colour.Z, colour.W)));
+                clears[n++] = new ClearAttachment(ImageAspectFlags.ColorBit, (uint)i, new ClearValue(new ClearColorValue(colour.Value.X, colour.Value.Y, colour.Value.Z, colour.Value.W)));
             if (depth && targetKey.EndsWith("|depth"))
                 clears[n++] = new ClearAttachment(ImageAspectFlags.DepthBit, 0, new ClearValue(depthStencil: new ClearDepthStencilValue(1f, 0)));
+            if (n == 0) return;
             var rect = new ClearRect(new Rect2D(new Offset2D(0, 0), new Extent2D((uint)targetWidth, (uint)targetHeight)), 0, 1);
             Vk.CmdClearAttachments(cb, (uint)n, clears, 1, &rect);
         }

@@ -38,12 +38,13 @@ namespace Rill.Sph.Host.Graphics
         public static string StandInDirectory(ShaderCompiler compiler) =>
             Path.GetFullPath(Path.Combine(compiler.ShaderDirectory, "..", "..", "Tools~", "Host", "Graphics", "UnityStandIn"));
 
-        /// <param name="name">the .shader file's path below Runtime/Shaders, without the extension</param>
+        /// <param name="name">the .shader file's path below Runtime/Shaders without the extension, or a full path</param>
         public HostShader(GraphicsContext context, string name)
         {
             this.context = context;
             ShaderCompiler compiler = context.Device.Compiler;
-            string path = Path.Combine(compiler.ShaderDirectory, name + ".shader");
+            string path = Path.IsPathRooted(name) ? name : Path.Combine(compiler.ShaderDirectory, name + ".shader");
+            name = Path.IsPathRooted(name) ? Path.GetFileNameWithoutExtension(name) : name;
             if (!System.IO.File.Exists(path)) throw new FileNotFoundException($"shader '{name}' not found", path);
             File = ShaderLabFile.Load(path);
             var includes = new[] { Path.GetDirectoryName(path), compiler.ShaderDirectory, StandInDirectory(compiler) };

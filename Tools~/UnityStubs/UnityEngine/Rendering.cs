@@ -109,6 +109,8 @@ namespace UnityEngine
         public static int processorCount => throw null;
         public static int maxComputeBufferInputsCompute => throw null;
         public static int maxComputeBufferInputsVertex => throw null;
+        public static bool supportsInstancing => throw null;
+        public static bool supportsIndirectArgumentsBuffer => throw null;
     }
 
     // Gizmos.html
