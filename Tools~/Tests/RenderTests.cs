@@ -162,3 +162,74 @@ namespace Rill.Sph.Tests.Host
         }
     }
 }
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>The screen-space surface over a block of particles: one surface, without holes.</summary>
+    public class SurfaceRenderTests
+    {
+        const int Width = 320, Height = 240;
+
+        [Test]
+        public void ABlockGivesOneConnectedSurfaceWithoutHoles()
+        {
+            using var context = new GraphicsContext(Gpu.Device);
+            using var surface = new ScreenSpaceSurface(context);
+            using RenderTexture background = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            using RenderTexture target = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            const float spacing = 0.1f;
+            var block = new List<Vector4>();
+            for (int i = 0; i < 10; i++)
+                for (int j = 0; j < 10; j++)
+                    for (int k = 0; k < 10; k++)
+                        block.Add(new Vector4(-0.45f + i * spacing, -0.45f + j * spacing, -0.45f + k * spacing, 0));
+            using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, block.Count, 16);
+            positions.SetData(block.ToArray());
+
+            // Seen from above a corner, so that three faces and their edges are in view.
+            var camera = new HostCamera { Position = new Vector3(1.6f, 1.4f, -2.2f), Target = Vector3.Zero, FieldOfView = 40 };
+            context.SetCamera(camera, Width, Height);
+            context.SetRenderTarget(new[] { background }, null);
+            context.ClearRenderTarget(new Vector4(0.5f, 0.5f, 0.5f, 1));
+            surface.Draw(positions, block.Count, spacing, Matrix4x4.Identity, background, target);
+            float[] depth = context.ReadFloats(surface.SmoothedDepth);
+
+            bool Liquid(int x, int y) => depth[y * Width + x] < ScreenSpaceSurface.NoFluid;
+            int liquid = Enumerable.Range(0, Width * Height).Count(i => depth[i] < ScreenSpaceSurface.NoFluid);
+            Assert.That(liquid, Is.GreaterThan(Width * Height / 10), "the block covers a good part of the picture");
+            int x0 = Enumerable.Range(0, Width * Height).First(i => Liquid(i % Width, i / Width));
+            Assert.That(Fill(Liquid, x0 % Width, x0 / Width).Count, Is.EqualTo(liquid), "all liquid pixels are one 4-connected region");
+
+            // A hole is a background pixel that the background around the picture's border does not reach.
+            var outside = new HashSet<int>();
+            for (int x = 0; x < Width; x++)
+                foreach (int y in new[] { 0, Height - 1 })
+                    if (!Liquid(x, y) && !outside.Contains(y * Width + x)) outside.UnionWith(Fill((a, b) => !Liquid(a, b), x, y));
+            for (int y = 0; y < Height; y++)
+                foreach (int x in new[] { 0, Width - 1 })
+                    if (!Liquid(x, y) && !outside.Contains(y * Width + x)) outside.UnionWith(Fill((a, b) => !Liquid(a, b), x, y));
+            Assert.That(Width * Height - liquid - outside.Count, Is.EqualTo(0), "background pixels enclosed by the surface (holes)");
+
+            // Over a face, the smoothed depth is that of a plane: no bumps of single particles left.
+            var (cx, cy, _) = camera.WorldToPixel(new Vector3(0, 0.2f, -0.5f - 0.7f * 0.5f * spacing), Width, Height);
+            float[] row = Enumerable.Range((int)cx - 6, 13).Select(x => depth[(int)cy * Width + x]).ToArray();
+            float curvature = Enumerable.Range(1, row.Length - 2).Max(i => MathF.Abs(row[i - 1] - 2 * row[i] + row[i + 1]));
+            Assert.That(curvature, Is.LessThan(0.1f * spacing), $"second differences of depth along a row over the front face: {string.Join(", ", row)}");
+        }
+
+        static HashSet<int> Fill(Func<int, int, bool> inside, int x0, int y0)
+        {
+            var seen = new HashSet<int> { y0 * Width + x0 };
+            var todo = new Stack<(int, int)>();
+            todo.Push((x0, y0));
+            while (todo.Count > 0)
+            {
+                var (x, y) = todo.Pop();
+                foreach (var (nx, ny) in new[] { (x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1) })
+                    if (nx >= 0 && ny >= 0 && nx < Width && ny < Height && inside(nx, ny) && seen.Add(ny * Width + nx))
+                        todo.Push((nx, ny));
+            }
+            return seen;
+        }
+    }
+}
