@@ -1,16 +1,22 @@
+using System.Collections.Generic;
 using UnityEngine;
 using UnityEngine.Rendering;
 
 namespace Rill.Sph
 {
     /// <summary>
-    /// Draws one low-poly sphere per particle of the FluidSimulator on the same GameObject, with
-    /// a single indirect instanced draw that reads positions straight from the simulation's buffer.
+    /// Draws the particles of the FluidSimulator on the same GameObject, straight from the simulation's
+    /// buffers: as one low-poly sphere per particle in a single indirect instanced draw (Spheres), or as
+    /// a screen-space liquid surface (Surface: a camera command buffer in the Built-in pipeline,
+    /// FluidSurfaceFeature in URP).
     /// </summary>
     [RequireComponent(typeof(FluidSimulator))]
     [AddComponentMenu("Rill/Fluid Renderer")]
     public sealed class FluidRenderer : MonoBehaviour
     {
+        [Tooltip("Spheres: one lit sphere per particle, coloured by speed (the debug view). Surface: a continuous liquid with reflection, refraction and absorption.")]
+        [SerializeField] FluidRenderMode mode = FluidRenderMode.Spheres;
+
         [Tooltip("A material with the Rill/Fluid Particle shader.")]
         [SerializeField] Material material = null;
 
@@ -26,6 +32,27 @@ namespace Rill.Sph
         [Tooltip("Speed (m/s) that gets the fast colour.")]
         [SerializeField, Min(0.01f)] float maxSpeed = 2f;
 
+        [Tooltip("The Hidden/Rill/Fluid Surface shader (Shaders/Rendering/FluidSurface.shader).")]
+        [SerializeField] Shader surfaceShader = null;
+
+        [Tooltip("Impostor sphere radius as a share of the particle spacing.")]
+        [SerializeField, Range(0.3f, 2f)] float surfaceRadius = 0.7f;
+
+        [Tooltip("Width of the depth smoothing (Gaussian sigma) in impostor radii.")]
+        [SerializeField, Range(0f, 6f)] float smoothing = 2.5f;
+
+        [Tooltip("Depth range (in impostor radii) within which the filter mixes depths; farther ones are another surface.")]
+        [SerializeField, Range(0.5f, 10f)] float smoothingRange = 3f;
+
+        [Tooltip("Beer-Lambert absorption per metre of liquid, per colour channel: water loses red first.")]
+        [SerializeField] Vector3 absorption = new Vector3(9f, 2.5f, 1.2f);
+
+        [Tooltip("Screen offset of the refracted scene, in pixels per metre of liquid at unit normal slope.")]
+        [SerializeField, Min(0f)] float refraction = 300f;
+
+        [Tooltip("Colours of the reflected sky: towards the zenith and at the horizon.")]
+        [SerializeField] Color skyColor = new Color(0.55f, 0.7f, 0.9f), horizonColor = new Color(0.9f, 0.93f, 0.95f);
+
         static readonly int PositionsId = Shader.PropertyToID("_Positions");
         static readonly int VelocitiesId = Shader.PropertyToID("_Velocities");
         static readonly int BoxToWorldId = Shader.PropertyToID("_BoxToWorld");
@@ -35,10 +62,37 @@ namespace Rill.Sph
         static readonly int MaxSpeedId = Shader.PropertyToID("_MaxSpeed");
         static readonly int LightDirectionId = Shader.PropertyToID("_LightDirection");
 
-        /// <summary>Whether this platform can draw particles from the simulation's buffers: indirect draws and two StructuredBuffers in a vertex shader.</summary>
-        public static bool CanDraw => SystemInfo.supportsComputeShaders && SystemInfo.maxComputeBufferInputsVertex >= 2;
+        static readonly List<FluidRenderer> surfaceRenderers = new List<FluidRenderer>();
+
+        /// <summary>The enabled renderers in Surface mode, for the pipeline hooks (BuiltInSurface, FluidSurfaceFeature).</summary>
+        public static IReadOnlyList<FluidRenderer> SurfaceRenderers => surfaceRenderers;
+
+        /// <summary>
+        /// What this platform lacks to draw particles from the simulation's buffers, or null: compute
+        /// shaders, StructuredBuffers in a vertex shader, and for Graphics.RenderMeshIndirect, which throws
+        /// an InvalidOperationException without them, instancing and indirect-argument buffers.
+        /// </summary>
+        public static string MissingSupport =>
+            !SystemInfo.supportsComputeShaders ? "compute shaders"
+            : SystemInfo.maxComputeBufferInputsVertex < 2 ? "StructuredBuffers in a vertex shader"
+            : !SystemInfo.supportsInstancing ? "GPU instancing"
+            : !SystemInfo.supportsIndirectArgumentsBuffer ? "indirect-argument buffers"
+            : null;
+
+        public static bool CanDraw => MissingSupport == null;
+
+        public FluidRenderMode Mode
+        {
+            get => mode;
+            set
+            {
+                mode = value;
+                UpdateSurfaceRegistration();
+            }
+        }
 
         FluidSimulator simulator;
+        FluidSurfacePass surface;
         Mesh mesh;
         int meshSubdivisions = -1;
         GraphicsBuffer drawArguments;
@@ -49,19 +103,65 @@ namespace Rill.Sph
         {
             simulator = GetComponent<FluidSimulator>();
             properties = new MaterialPropertyBlock();
-            if (!CanDraw)
+            string missing = MissingSupport;
+            if (missing != null)
             {
                 // -nographics has nothing to draw on, so only a real device without the support is worth a word.
                 if (SystemInfo.graphicsDeviceType != GraphicsDeviceType.Null)
-                    Debug.LogWarning($"Fluid Renderer '{name}': {SystemInfo.graphicsDeviceType} cannot read StructuredBuffers in a vertex shader, " +
+                    Debug.LogWarning($"Fluid Renderer '{name}': {SystemInfo.graphicsDeviceType} has no {missing}, " +
                                      "so the particles are not drawn. The simulation still runs.", this);
                 return;
             }
             drawArguments = new GraphicsBuffer(GraphicsBuffer.Target.IndirectArguments, 1, GraphicsBuffer.IndirectDrawIndexedArgs.size);
+            UpdateSurfaceRegistration();
+        }
+
+        void OnValidate() => UpdateSurfaceRegistration();
+
+        void UpdateSurfaceRegistration()
+        {
+            bool wanted = mode == FluidRenderMode.Surface && isActiveAndEnabled && drawArguments != null;
+            if (wanted && !surfaceRenderers.Contains(this))
+            {
+                Shader shader = surfaceShader != null ? surfaceShader : Shader.Find("Hidden/Rill/Fluid Surface");
+                if (shader == null)
+                {
+                    Debug.LogWarning($"Fluid Renderer '{name}': Surface mode needs the Hidden/Rill/Fluid Surface shader; assign it to Surface Shader. Drawing spheres.", this);
+                    return;
+                }
+                surface ??= new FluidSurfacePass(shader);
+                surfaceRenderers.Add(this);
+                BuiltInSurface.Hook();
+            }
+            else if (!wanted && surfaceRenderers.Remove(this))
+                BuiltInSurface.Unhook();
+        }
+
+        /// <summary>Records this renderer's surface into a pipeline's command buffer, drawn into `target`.</summary>
+        public void RecordSurface(CommandBuffer cmd, RenderTargetIdentifier target, int width, int height)
+        {
+            GraphicsBuffer positions = simulator.PositionBuffer;
+            if (positions == null || surface == null) return;
+            Light sun = RenderSettings.sun;
+            surface.Record(cmd, target, width, height, positions, simulator.ParticleCount, simulator.ParticleSpacing, simulator.BoxToWorld,
+                new FluidSurfacePass.Settings
+                {
+                    Radius = surfaceRadius,
+                    FilterRadius = smoothing,
+                    FilterRange = smoothingRange,
+                    RefractionStrength = refraction,
+                    Absorption = absorption,
+                    LightDirection = sun != null ? -sun.transform.forward : Vector3.up,
+                    SkyColor = skyColor,
+                    HorizonColor = horizonColor,
+                });
         }
 
         void OnDisable()
         {
+            if (surfaceRenderers.Remove(this)) BuiltInSurface.Unhook();
+            surface?.Release();
+            surface = null;
             drawArguments?.Release();
             drawArguments = null;
             arguments[0] = default;
@@ -73,7 +173,7 @@ namespace Rill.Sph
         void LateUpdate()
         {
             GraphicsBuffer positions = simulator.PositionBuffer;
-            if (material == null || positions == null || drawArguments == null)
+            if (material == null || positions == null || drawArguments == null || surfaceRenderers.Contains(this))
                 return;
 
             if (meshSubdivisions != subdivisions)

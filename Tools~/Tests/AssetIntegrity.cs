@@ -107,6 +107,8 @@ namespace Rill.Sph.Tests.Host
             ["UnityEngine.TestRunner"] = "com.unity.test-framework",
             ["UnityEditor.TestRunner"] = "com.unity.test-framework",
             ["Unity.PerformanceTesting"] = "com.unity.test-framework.performance",
+            ["Unity.RenderPipelines.Core.Runtime"] = "com.unity.render-pipelines.core",
+            ["Unity.RenderPipelines.Universal.Runtime"] = "com.unity.render-pipelines.universal",
         };
 
         /// <summary>Text-serialized (YAML) asset types that hold {fileID, guid, type} references.</summary>
@@ -310,6 +312,30 @@ namespace Rill.Sph.Tests.Host
             }
         }
 
+        /// <summary>Packages that always come with another (URP depends on SRP Core).</summary>
+        static readonly IReadOnlyDictionary<string, string[]> Brings = new Dictionary<string, string[]>
+        {
+            ["com.unity.render-pipelines.universal"] = new[] { "com.unity.render-pipelines.core" },
+        };
+
+        /// <summary>
+        /// Packages an asmdef compiles only with: those whose versionDefines set a symbol its
+        /// defineConstraints require, and what they bring.
+        /// </summary>
+        static IEnumerable<string> OptionalPackages(JsonElement asmdef)
+        {
+            if (asmdef.ValueKind != JsonValueKind.Object || !asmdef.TryGetProperty("versionDefines", out JsonElement defines) || defines.ValueKind != JsonValueKind.Array
+                || !asmdef.TryGetProperty("defineConstraints", out JsonElement constraints) || constraints.ValueKind != JsonValueKind.Array)
+                yield break;
+            var required = new HashSet<string>(constraints.EnumerateArray().Where(c => c.ValueKind == JsonValueKind.String).Select(c => c.GetString()));
+            foreach (JsonElement d in defines.EnumerateArray())
+                if (d.ValueKind == JsonValueKind.Object && required.Contains(StringAt(d, "define") ?? "") && StringAt(d, "name") is string name)
+                {
+                    yield return name;
+                    foreach (string brought in Brings.GetValueOrDefault(name, Array.Empty<string>())) yield return brought;
+                }
+        }
+
         static HashSet<string> Dependencies(PackageTree tree)
         {
             var names = new HashSet<string>(StringComparer.Ordinal);
@@ -388,7 +414,7 @@ namespace Rill.Sph.Tests.Host
                         if (local) continue;
                         if (!byGuid && KnownAssemblies.TryGetValue(id, out string package))
                         {
-                            if (!dependencies.Contains(package))
+                            if (!dependencies.Contains(package) && !OptionalPackages(root).Contains(package))
                                 problems.Add($"{file}: references {id}, but package.json does not depend on {package}");
                             continue;
                         }

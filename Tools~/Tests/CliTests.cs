@@ -75,6 +75,8 @@ namespace Rill.Sph.Tests.Host
         [TestCase("run", "SCENE", "--steps", "-3")]
         [TestCase("run", "SCENE", "--colour", "blue")]
         [TestCase("bench", "--sizes", "10,abc")]
+        [TestCase("bench", "--render", "--resolution", "1920x")]
+        [TestCase("run", "SCENE", "--movie", "--mode", "blobs")]
         public void BadCommandLinesExitWithTwo(params string[] args)
         {
             string scene = SceneFile(Valid);
@@ -107,6 +109,32 @@ namespace Rill.Sph.Tests.Host
             string[] csv = File.ReadAllLines(Path.Combine(dir, "particles.csv"));
             Assert.That(csv[0], Is.EqualTo("id,x,y,z,vx,vy,vz,density,pressure"));
             Assert.That(csv.Length, Is.EqualTo(126));
+        }
+
+        [Test]
+        public void RunWritesAMovieAndAStill()
+        {
+            string scene = SceneFile(Valid.Replace("\"settings\"", "\"camera\": { \"resolution\": [64, 48], \"subdivisions\": 0 },\n  \"settings\""));
+            var (code, stdout, stderr) = Rill("run", scene, "--steps", "100", "--out", dir, "--movie");
+            Assert.That(code, Is.EqualTo(0), stderr);
+            // 100 steps of 0.4 ms are 0.04 s: frames at 0, 1/30 s.
+            Assert.That(stdout, Does.Contain("movie: 2 frames at 30 per simulated second"));
+            byte[] movie = File.ReadAllBytes(Path.Combine(dir, "movie.webp"));
+            Assert.That(System.Text.Encoding.ASCII.GetString(movie, 0, 4) + System.Text.Encoding.ASCII.GetString(movie, 8, 4), Is.EqualTo("RIFFWEBP"));
+            byte[] still = File.ReadAllBytes(Path.Combine(dir, "still.png"));
+            Assert.That(still[1..4], Is.EqualTo(System.Text.Encoding.ASCII.GetBytes("PNG")));
+        }
+
+        [TestCase("{ \"fieldOfView\": 0 }", "'camera.fieldOfView' = 0")]
+        [TestCase("{ \"resolution\": [8, 8] }", "'camera.resolution' = [8, 8]")]
+        [TestCase("{ \"subdivisions\": 4 }", "'camera.subdivisions' = 4")]
+        [TestCase("{ \"position\": [1, 1, 1], \"target\": [1, 1, 1] }", "the same point")]
+        [TestCase("{ \"zoom\": 2 }", "unknown field 'zoom' in 'camera'")]
+        public void AnInvalidCameraExitsWithTwoAndNamesTheProblem(string camera, string message)
+        {
+            var (code, _, stderr) = Rill("run", SceneFile(Valid.Replace("\"settings\"", $"\"camera\": {camera},\n  \"settings\"")), "--out", dir);
+            Assert.That(code, Is.EqualTo(2));
+            Assert.That(stderr, Does.Contain(message));
         }
 
         [Test]

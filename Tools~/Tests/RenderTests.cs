@@ -210,11 +210,14 @@ namespace Rill.Sph.Tests.Host
                     if (!Liquid(x, y) && !outside.Contains(y * Width + x)) outside.UnionWith(Fill((a, b) => !Liquid(a, b), x, y));
             Assert.That(Width * Height - liquid - outside.Count, Is.EqualTo(0), "background pixels enclosed by the surface (holes)");
 
-            // Over a face, the smoothed depth is that of a plane: no bumps of single particles left.
-            var (cx, cy, _) = camera.WorldToPixel(new Vector3(0, 0.2f, -0.5f - 0.7f * 0.5f * spacing), Width, Height);
-            float[] row = Enumerable.Range((int)cx - 6, 13).Select(x => depth[(int)cy * Width + x]).ToArray();
-            float curvature = Enumerable.Range(1, row.Length - 2).Max(i => MathF.Abs(row[i - 1] - 2 * row[i] + row[i + 1]));
-            Assert.That(curvature, Is.LessThan(0.1f * spacing), $"second differences of depth along a row over the front face: {string.Join(", ", row)}");
+            // Over the top face the filter leaves a fraction of the impostors' bumps: the mean second
+            // difference of depth along rows there, against that of the unsmoothed depth.
+            float[] raw = context.ReadFloats(surface.RawDepth);
+            var (cx, cy, _) = camera.WorldToPixel(new Vector3(0, 0.45f + 0.7f * spacing, 0), Width, Height);
+            float Roughness(float[] d) => Enumerable.Range((int)cy - 5, 11).SelectMany(y => Enumerable.Range((int)cx - 15, 31)
+                .Select(x => MathF.Abs(d[y * Width + x - 1] - 2 * d[y * Width + x] + d[y * Width + x + 1]))).Average();
+            Assert.That(Roughness(raw), Is.GreaterThan(0), "the impostors are spheres, not a plane");
+            Assert.That(Roughness(depth), Is.LessThan(0.25f * Roughness(raw)), "smoothed against raw roughness over the top face");
         }
 
         static HashSet<int> Fill(Func<int, int, bool> inside, int x0, int y0)

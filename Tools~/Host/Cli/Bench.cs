@@ -21,21 +21,12 @@ namespace Rill.Sph.Host.Cli
 
         public static int Run(Options options, TextWriter stdout)
         {
+            if (options.Flag("--render")) return RenderBench.Run(options, stdout);
             string outDir = options.String("--out") ?? "out/bench";
             long steps = options.Long("--steps", 1, 100000) ?? 20;
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
             options.ThrowIfUnused();
-            int[] sizes;
-            try
-            {
-                sizes = sizesText.Split(',').Select(int.Parse).ToArray();
-            }
-            catch (FormatException)
-            {
-                throw new UsageException($"--sizes = '{sizesText}': must be a comma-separated list of particle counts");
-            }
-            if (sizes.Any(n => n < 1 || n > FluidScene.MaxParticles))
-                throw new UsageException($"--sizes = '{sizesText}': each count must be in [1, {FluidScene.MaxParticles}]");
+            int[] sizes = ParseSizes(sizesText);
 
             SceneFile.Loaded sample = SceneFile.Load(Commands.SamplePath("dam-break.json"));
             Directory.CreateDirectory(outDir);
@@ -64,6 +55,22 @@ namespace Rill.Sph.Host.Cli
             Report.Write(path, new Dictionary<string, object> { ["device"] = device.Name, ["deviceType"] = device.DeviceType.ToString(), ["steps"] = steps, ["runs"] = rows });
             stdout.WriteLine($"wrote {path}");
             return 0;
+        }
+
+        public static int[] ParseSizes(string sizesText)
+        {
+            int[] sizes;
+            try
+            {
+                sizes = sizesText.Split(',').Select(int.Parse).ToArray();
+            }
+            catch (FormatException)
+            {
+                throw new UsageException($"--sizes = '{sizesText}': must be a comma-separated list of particle counts");
+            }
+            if (sizes.Any(n => n < 1 || n > FluidScene.MaxParticles))
+                throw new UsageException($"--sizes = '{sizesText}': each count must be in [1, {FluidScene.MaxParticles}]");
+            return sizes;
         }
 
         /// <summary>The sample's first block refilled at the spacing whose lattice count is nearest target, h = ratio x spacing.</summary>

@@ -39,6 +39,8 @@ namespace Rill.Sph.Host.Graphics
             shadePass = shader.FindPass("Shade");
         }
 
+        /// <summary>The impostors' eye depth of the last Draw, before smoothing (m; NoFluid where there is none).</summary>
+        public RenderTexture RawDepth => eyeDepth;
         /// <summary>The smoothed eye depth of the last Draw (m; NoFluid where there is none).</summary>
         public RenderTexture SmoothedDepth => smoothedTwice;
         public RenderTexture Thickness => thickness;

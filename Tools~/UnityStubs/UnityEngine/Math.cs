@@ -26,6 +26,7 @@ namespace UnityEngine
     // Vector4.html (Vector4-operator_Vector3.html)
     public struct Vector4
     {
+        public Vector4(float x, float y, float z, float w) => throw null;
         public static implicit operator Vector4(Vector3 v) => throw null;
     }
 
@@ -43,6 +44,7 @@ namespace UnityEngine
     // Matrix4x4.html
     public struct Matrix4x4
     {
+        public static Matrix4x4 identity => throw null;
         public static Matrix4x4 TRS(Vector3 pos, Quaternion q, Vector3 s) => throw null;
         public static Matrix4x4 Translate(Vector3 vector) => throw null;
         public static Matrix4x4 operator *(Matrix4x4 lhs, Matrix4x4 rhs) => throw null;
@@ -64,6 +66,7 @@ namespace UnityEngine
     // Mathf.html
     public struct Mathf
     {
+        public const float PI = 3.14159274F;
         public static float Sqrt(float f) => throw null;
     }
 

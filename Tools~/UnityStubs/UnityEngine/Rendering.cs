@@ -28,7 +28,11 @@ namespace UnityEngine
     }
 
     // Material.html
-    public class Material : Object { }
+    public class Material : Object
+    {
+        public Material(Shader shader) => throw null;
+        public int FindPass(string passName) => throw null;
+    }
 
     // MaterialPropertyBlock.html
     public sealed class MaterialPropertyBlock
@@ -45,6 +49,7 @@ namespace UnityEngine
     public sealed class Shader : Object
     {
         public static int PropertyToID(string name) => throw null;
+        public static Shader Find(string name) => throw null;
     }
 
     // RenderParams.html: auto-properties, not fields.
