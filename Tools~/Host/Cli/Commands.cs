@@ -64,8 +64,8 @@ namespace Rill.Sph.Host.Cli
             return Simulate(scene, steps, outDir, dump, stdout, movie: movie, mode: mode);
         }
 
-        /// <summary>The sample that shows the splash in about a minute on a CPU (dam-break-demo.json),
-        /// or with --full the 16,000-particle dam break for its whole five seconds.</summary>
+        /// <summary>The sample that shows the splash in about a minute on a CPU (dam-break-demo.json) with
+        /// its movie and still, or with --full the 16,000-particle dam break for its whole five seconds.</summary>
         static int Demo(Options options, TextWriter stdout)
         {
             string outDir = options.String("--out") ?? "out/demo";
@@ -75,7 +75,7 @@ namespace Rill.Sph.Host.Cli
 
             SceneFile.Loaded scene = SceneFile.Load(SamplePath(full ? "dam-break.json" : "dam-break-demo.json"));
             if (seconds != null) scene.Duration = seconds.Value;
-            return Simulate(scene, null, outDir, dump: false, stdout, image: true, movie: true);
+            return Simulate(scene, null, outDir, dump: false, stdout, image: true, movie: !full);
         }
 
         public static string SamplePath(string file)
