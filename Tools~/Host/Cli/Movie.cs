@@ -94,7 +94,7 @@ namespace Rill.Sph.Host.Cli
 
         string FramePath(int i) => Path.Combine(framesDirectory, $"frame{i:D4}.png");
 
-        /// <summary>Encodes the frames as an animated WebP that loops, and copies the still.</summary>
+        /// <summary>Encodes the frames as an animated WebP that loops, copies the still and removes the frames.</summary>
         public void Encode(string moviePath, string stillPath)
         {
             if (frames == 0) throw new InvalidOperationException("no frames to encode");
@@ -104,6 +104,7 @@ namespace Rill.Sph.Host.Cli
             args.Add(moviePath);
             Run("img2webp", args);
             if (StillFrame >= 0) File.Copy(FramePath(StillFrame), stillPath, overwrite: true);
+            Directory.Delete(framesDirectory, recursive: true);
         }
 
         static void Run(string program, IEnumerable<string> args)
