@@ -16,7 +16,7 @@ namespace Rill.Sph.Tests.Host
     public class RenderShaderTests
     {
         static readonly string Shaders = Path.Combine(PackageRoot.Path, "Runtime", "Shaders");
-        static readonly string StandIns = HostShader.StandInDirectory(Gpu.Device?.Compiler ?? new ShaderCompiler(Shaders, ShaderCompiler.DefaultCacheDirectory()));
+        static readonly string StandIns = HostShader.StandInDirectory(Shaders);
         static readonly Regex Include = new Regex(@"^\s*#include\s+""([^""]+)""", RegexOptions.Multiline);
         // Unity's built-in shader values and macros, as UnityShaderVariables.cginc and UnityCG.cginc name them.
         static readonly Regex BuiltIn = new Regex(@"\b(UNITY_[A-Z0-9_]+|unity_\w+|glstate_\w+|_(?:ScreenParams|ProjectionParams|ZBufferParams|WorldSpaceCameraPos|Time))\b");

@@ -7,7 +7,6 @@ using System.Numerics;
 using Rill.Sph.Core;
 using Rill.Sph.Host.Graphics;
 using Rill.Sph.Host.Vulkan;
-using Silk.NET.Vulkan;
 
 namespace Rill.Sph.Host.Cli
 {

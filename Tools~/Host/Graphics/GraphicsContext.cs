@@ -171,14 +171,12 @@ namespace Rill.Sph.Host.Graphics
             uniformOffset = 0;
         }
 
-        /// <summary>The texture's texels, row 0 at the top: 4 bytes each for RGBA8 formats, 4 floats for RGBA32F, 1 float for R32F and depth.</summary>
+        /// <summary>The texture's texels, row 0 at the top: 4 bytes each, RGBA8 or one float (R32F and depth).</summary>
         public byte[] ReadBytes(RenderTexture texture)
         {
             int texel = texture.Format switch
             {
                 Format.R8G8B8A8Unorm or Format.R8G8B8A8Srgb or Format.R32Sfloat or Format.D32Sfloat => 4,
-                Format.R32G32B32A32Sfloat => 16,
-                Format.R16G16B16A16Sfloat => 8,
                 _ => throw new ArgumentException($"cannot read back {texture.Format}"),
             };
             int bytes = texture.Width * texture.Height * texel;

@@ -35,8 +35,8 @@ namespace Rill.Sph.Host.Graphics
         public ShaderLabFile File { get; }
 
         /// <summary>Where the host's stand-ins for Unity's include files are.</summary>
-        public static string StandInDirectory(ShaderCompiler compiler) =>
-            Path.GetFullPath(Path.Combine(compiler.ShaderDirectory, "..", "..", "Tools~", "Host", "Graphics", "UnityStandIn"));
+        public static string StandInDirectory(string shaderDirectory) =>
+            Path.GetFullPath(Path.Combine(shaderDirectory, "..", "..", "Tools~", "Host", "Graphics", "UnityStandIn"));
 
         /// <param name="name">the .shader file's path below Runtime/Shaders without the extension, or a full path</param>
         public HostShader(GraphicsContext context, string name)
@@ -47,7 +47,7 @@ namespace Rill.Sph.Host.Graphics
             name = Path.IsPathRooted(name) ? Path.GetFileNameWithoutExtension(name) : name;
             if (!System.IO.File.Exists(path)) throw new FileNotFoundException($"shader '{name}' not found", path);
             File = ShaderLabFile.Load(path);
-            var includes = new[] { Path.GetDirectoryName(path), compiler.ShaderDirectory, StandInDirectory(compiler) };
+            var includes = new[] { Path.GetDirectoryName(path), compiler.ShaderDirectory, StandInDirectory(compiler.ShaderDirectory) };
             string label = name.Replace('/', '.');
             foreach (ShaderLabFile.Pass pass in File.Passes)
             {

@@ -35,8 +35,6 @@ namespace Rill.Sph.Host.Graphics
             pass = shader.Passes.FindIndex(p => p.Source.LightMode == "");
         }
 
-        public HostShader Shader => shader;
-
         /// <summary>Draws into the current render target, as FluidRenderer.LateUpdate does each frame.</summary>
         public void Draw(GraphicsContext context, IComputeBuffer positions, IComputeBuffer velocities, int count, float spacing, Matrix4x4 boxToWorld)
         {

@@ -35,7 +35,7 @@ namespace Rill.Sph.Host.Graphics
             this.context = context;
             Camera = camera;
             Container = container;
-            backdropShader = new HostShader(context, System.IO.Path.Combine(HostShader.StandInDirectory(context.Device.Compiler), "..", "Shaders", "Backdrop.shader"));
+            backdropShader = new HostShader(context, System.IO.Path.Combine(HostShader.StandInDirectory(context.Device.Compiler.ShaderDirectory), "..", "Shaders", "Backdrop.shader"));
             backdrop = new HostMaterial(backdropShader);
             background = context.CreateTexture(width, height, Format.R8G8B8A8Srgb);
             colour = context.CreateTexture(width, height, Format.R8G8B8A8Srgb);
