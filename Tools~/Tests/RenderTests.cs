@@ -44,12 +44,12 @@ namespace Rill.Sph.Tests.Host
 
         static readonly Vector4 Background = new Vector4(0.2f, 0.3f, 0.1f, 1);
 
-        byte[] Draw(Vector3[] centres, Vector3 light)
+        byte[] Draw(Vector3[] centres, Vector3 light, Vector3[] speeds = null)
         {
             using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, centres.Length, 16);
             using IComputeBuffer velocities = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, centres.Length, 16);
             positions.SetData(centres.Select(c => new Vector4(c, 0)).ToArray());
-            velocities.SetData(new Vector4[centres.Length]);
+            velocities.SetData(speeds == null ? new Vector4[centres.Length] : speeds.Select(v => new Vector4(v, 0)).ToArray());
             spheres.LightDirection = light;
             context.SetCamera(camera, Width, Height);
             context.SetRenderTarget(new[] { colour }, depth);
@@ -117,6 +117,33 @@ namespace Rill.Sph.Tests.Host
                 Assert.That(Luminance(headOn, (int)px, (int)py), Is.GreaterThan(Luminance(headOn, (int)(px + r), (int)py) + 20), $"sphere at {centre}, light from the camera");
             }
         }
+
+        [Test]
+        public void EachSphereIsColouredByItsOwnSpeed()
+        {
+            spheres.SlowColor = new Vector3(0.1f, 0.2f, 0.9f);
+            spheres.FastColor = new Vector3(0.9f, 0.5f, 0.1f);
+            // Half the maximum speed, the maximum, twice it (clamped to the fast colour), at rest.
+            var speeds = new[] { new Vector3(0, 0.5f, 0), new Vector3(1, 0, 0), new Vector3(0, 0, -2), Vector3.Zero };
+            var centres = new[] { Three[0], Three[1], Three[2], new Vector3(-0.3f, 0.45f, 0) };
+            byte[] image = Draw(centres, new Vector3(0, 0, -1), speeds);
+            spheres.SlowColor = spheres.FastColor = Vector3.One;
+            for (int i = 0; i < centres.Length; i++)
+            {
+                // Lit head-on, the centre shows the colour itself (sRGB in, sRGB out).
+                float t = MathF.Min(speeds[i].Length() / spheres.MaxSpeed, 1);
+                Vector3 expected = 255 * Vector3.Lerp(Linear(new Vector3(0.1f, 0.2f, 0.9f)), Linear(new Vector3(0.9f, 0.5f, 0.1f)), t);
+                expected = new Vector3(Srgb(expected.X / 255), Srgb(expected.Y / 255), Srgb(expected.Z / 255)) * 255;
+                var (px, py, _) = camera.WorldToPixel(centres[i], Width, Height);
+                int at = 4 * ((int)py * Width + (int)px);
+                var seen = new Vector3(image[at], image[at + 1], image[at + 2]);
+                Assert.That(Vector3.Distance(seen, expected), Is.LessThan(6), $"sphere {i} at speed {speeds[i].Length()}: colour {seen}, expected {expected}");
+            }
+        }
+
+        static Vector3 Linear(Vector3 c) => new Vector3(Colour.Linear(c).X, Colour.Linear(c).Y, Colour.Linear(c).Z);
+
+        static float Srgb(float c) => c <= 0.0031308f ? 12.92f * c : 1.055f * MathF.Pow(c, 1 / 2.4f) - 0.055f;
 
         [Test]
         public void TheBackgroundIsUntouchedElsewhere()
