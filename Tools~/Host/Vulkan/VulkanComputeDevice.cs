@@ -84,13 +84,13 @@ namespace Rill.Sph.Host.Vulkan
                 SilkMarshal.Free(appName);
             }
 
-            physicalDevice = ChoosePhysicalDevice(out PhysicalDeviceProperties properties, out queueFamily, out timestampsValid, out bool draws);
-            QueueDraws = draws;
+            physicalDevice = ChoosePhysicalDevice(out PhysicalDeviceProperties properties, out queueFamily, out timestampsValid);
             Name = SilkMarshal.PtrToString((IntPtr)properties.DeviceName);
             DeviceType = properties.DeviceType;
             timestampPeriodNs = properties.Limits.TimestampPeriod;
             uniformAlignment = Math.Max(properties.Limits.MinUniformBufferOffsetAlignment, 16);
             Vk.GetPhysicalDeviceMemoryProperties(physicalDevice, out memoryProperties);
+            QueueDraws = FamilyDraws(physicalDevice, queueFamily);
 
             float priority = 1f;
             var queueInfo = new DeviceQueueCreateInfo
@@ -292,7 +292,7 @@ namespace Rill.Sph.Host.Vulkan
         /// <summary>Buffers created by CreateBuffer and not yet disposed.</summary>
         public int LiveBufferCount => liveBuffers.Count;
 
-        PhysicalDevice ChoosePhysicalDevice(out PhysicalDeviceProperties chosenProperties, out uint family, out bool timestamps, out bool draws)
+        PhysicalDevice ChoosePhysicalDevice(out PhysicalDeviceProperties chosenProperties, out uint family, out bool timestamps)
         {
             uint count = 0;
             Check(Vk.EnumeratePhysicalDevices(instance, &count, null), "vkEnumeratePhysicalDevices");
@@ -303,7 +303,6 @@ namespace Rill.Sph.Host.Vulkan
                 Check(Vk.EnumeratePhysicalDevices(instance, &count, p), "vkEnumeratePhysicalDevices");
 
             string wanted = Environment.GetEnvironmentVariable("RILL_DEVICE");
-            var queueDraws = new Dictionary<IntPtr, bool>();
             var candidates = new List<(PhysicalDevice device, PhysicalDeviceProperties props, uint family, bool timestamps, int rank)>();
             foreach (PhysicalDevice device in devices)
             {
@@ -327,7 +326,6 @@ namespace Rill.Sph.Host.Vulkan
                         _ => 3,
                     };
                     candidates.Add((device, props, i, families[i].TimestampValidBits > 0 && props.Limits.TimestampComputeAndGraphics, rank));
-                    queueDraws[device.Handle] = (families[i].QueueFlags & QueueFlags.GraphicsBit) != 0;
                     break;
                 }
             }
@@ -339,8 +337,17 @@ namespace Rill.Sph.Host.Vulkan
             chosenProperties = best.props;
             family = best.family;
             timestamps = best.timestamps;
-            draws = queueDraws[best.device.Handle];
             return best.device;
+        }
+
+        bool FamilyDraws(PhysicalDevice device, uint family)
+        {
+            uint count = 0;
+            Vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, null);
+            var families = new QueueFamilyProperties[count];
+            fixed (QueueFamilyProperties* f = families)
+                Vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, f);
+            return (families[family].QueueFlags & QueueFlags.GraphicsBit) != 0;
         }
 
         internal static void Check(Result result, string call)
