@@ -111,6 +111,30 @@ namespace Rill.Sph.Tests.Host
             ["Unity.RenderPipelines.Universal.Runtime"] = "com.unity.render-pipelines.universal",
         };
 
+        /// <summary>Packages that always come with another (URP depends on SRP Core).</summary>
+        static readonly IReadOnlyDictionary<string, string[]> Brings = new Dictionary<string, string[]>
+        {
+            ["com.unity.render-pipelines.universal"] = new[] { "com.unity.render-pipelines.core" },
+        };
+
+        /// <summary>
+        /// Packages an asmdef compiles only with: those whose versionDefines set a symbol its
+        /// defineConstraints require, and what they bring.
+        /// </summary>
+        static IEnumerable<string> OptionalPackages(JsonElement asmdef)
+        {
+            if (asmdef.ValueKind != JsonValueKind.Object || !asmdef.TryGetProperty("versionDefines", out JsonElement defines) || defines.ValueKind != JsonValueKind.Array
+                || !asmdef.TryGetProperty("defineConstraints", out JsonElement constraints) || constraints.ValueKind != JsonValueKind.Array)
+                yield break;
+            var required = new HashSet<string>(constraints.EnumerateArray().Where(c => c.ValueKind == JsonValueKind.String).Select(c => c.GetString()));
+            foreach (JsonElement d in defines.EnumerateArray())
+                if (d.ValueKind == JsonValueKind.Object && required.Contains(StringAt(d, "define") ?? "") && StringAt(d, "name") is string name)
+                {
+                    yield return name;
+                    foreach (string brought in Brings.GetValueOrDefault(name, Array.Empty<string>())) yield return brought;
+                }
+        }
+
         /// <summary>Text-serialized (YAML) asset types that hold {fileID, guid, type} references.</summary>
         static readonly HashSet<string> YamlAssetExtensions = new HashSet<string>(StringComparer.OrdinalIgnoreCase)
         {
@@ -312,30 +336,6 @@ namespace Rill.Sph.Tests.Host
             }
         }
 
-        /// <summary>Packages that always come with another (URP depends on SRP Core).</summary>
-        static readonly IReadOnlyDictionary<string, string[]> Brings = new Dictionary<string, string[]>
-        {
-            ["com.unity.render-pipelines.universal"] = new[] { "com.unity.render-pipelines.core" },
-        };
-
-        /// <summary>
-        /// Packages an asmdef compiles only with: those whose versionDefines set a symbol its
-        /// defineConstraints require, and what they bring.
-        /// </summary>
-        static IEnumerable<string> OptionalPackages(JsonElement asmdef)
-        {
-            if (asmdef.ValueKind != JsonValueKind.Object || !asmdef.TryGetProperty("versionDefines", out JsonElement defines) || defines.ValueKind != JsonValueKind.Array
-                || !asmdef.TryGetProperty("defineConstraints", out JsonElement constraints) || constraints.ValueKind != JsonValueKind.Array)
-                yield break;
-            var required = new HashSet<string>(constraints.EnumerateArray().Where(c => c.ValueKind == JsonValueKind.String).Select(c => c.GetString()));
-            foreach (JsonElement d in defines.EnumerateArray())
-                if (d.ValueKind == JsonValueKind.Object && required.Contains(StringAt(d, "define") ?? "") && StringAt(d, "name") is string name)
-                {
-                    yield return name;
-                    foreach (string brought in Brings.GetValueOrDefault(name, Array.Empty<string>())) yield return brought;
-                }
-        }
-
         static HashSet<string> Dependencies(PackageTree tree)
         {
             var names = new HashSet<string>(StringComparer.Ordinal);
@@ -412,9 +412,10 @@ namespace Rill.Sph.Tests.Host
                         string id = byGuid ? reference.Substring("GUID:".Length) : reference;
                         bool local = asmdefs.Any(a => (byGuid ? a.guid == id : a.name == id) && InScope(file, a.path));
                         if (local) continue;
+                        if (!byGuid && KnownAssemblies.TryGetValue(id, out string optional) && OptionalPackages(root).Contains(optional)) continue;
                         if (!byGuid && KnownAssemblies.TryGetValue(id, out string package))
                         {
-                            if (!dependencies.Contains(package) && !OptionalPackages(root).Contains(package))
+                            if (!dependencies.Contains(package))
                                 problems.Add($"{file}: references {id}, but package.json does not depend on {package}");
                             continue;
                         }
