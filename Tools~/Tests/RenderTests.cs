@@ -237,6 +237,12 @@ namespace Rill.Sph.Tests.Host
                     if (!Liquid(x, y) && !outside.Contains(y * Width + x)) outside.UnionWith(Fill((a, b) => !Liquid(a, b), x, y));
             Assert.That(Width * Height - liquid - outside.Count, Is.EqualTo(0), "background pixels enclosed by the surface (holes)");
 
+            // The shading passes the scene through where there is no liquid, and changes it where there is.
+            byte[] behind = context.ReadBytes(background), shaded = context.ReadBytes(target);
+            bool Same(int i) => shaded[4 * i] == behind[4 * i] && shaded[4 * i + 1] == behind[4 * i + 1] && shaded[4 * i + 2] == behind[4 * i + 2];
+            Assert.That(Enumerable.Range(0, Width * Height).Count(i => depth[i] >= ScreenSpaceSurface.NoFluid && !Same(i)), Is.EqualTo(0), "pixels without liquid that the shading changed");
+            Assert.That(Enumerable.Range(0, Width * Height).Count(i => depth[i] < ScreenSpaceSurface.NoFluid && Same(i)), Is.LessThan(liquid / 100), "liquid pixels that show the scene unchanged");
+
             // Over the top face the filter leaves a fraction of the impostors' bumps: the mean second
             // difference of depth along rows there, against that of the unsmoothed depth.
             float[] raw = context.ReadFloats(surface.RawDepth);

@@ -26,6 +26,14 @@ float4 _SkyColor, _HorizonColor;
 float _RefractionStrength;             // pixels of offset per m of thickness, at unit normal slope
 
 static const float NoFluid = 1e4;
+
+// +1 where SV_Position's rows run down from the top of the target (D3D, Metal, Vulkan and the host),
+// -1 where they run up from the bottom (OpenGL).
+#if UNITY_UV_STARTS_AT_TOP
+static const float PixelRowsDown = 1;
+#else
+static const float PixelRowsDown = -1;
+#endif
 static const int MaxFilterPixels = 24;
 
 // ---- impostors: six vertices per particle, two triangles of a camera-facing square ----
@@ -110,10 +118,11 @@ float NarrowRangeFilter(int2 pixel, float pixelsPerMetreAtUnitDepth)
     return sum / weights;
 }
 
-// View-space point under a pixel at eye depth z (pixel rows run down from the top, as SV_Position's).
+// View-space point under a pixel at eye depth z. Clip y = P[1][1] y / z whatever the sign of P[1][1]
+// (Unity flips it when drawing into a texture), so dividing by it undoes the projection either way.
 float3 ViewPosition(float2 pixel, float z, float2 screen, float4x4 viewToClip)
 {
-    float2 ndc = float2(2 * pixel.x / screen.x - 1, 1 - 2 * pixel.y / screen.y);
+    float2 ndc = float2(2 * pixel.x / screen.x - 1, PixelRowsDown * (1 - 2 * pixel.y / screen.y));
     return float3(ndc.x * z / viewToClip[0][0], ndc.y * z / viewToClip[1][1], -z);
 }
 
@@ -151,7 +160,7 @@ float4 ShadeSurface(float4 positionCS, float4x4 worldToView, float4x4 viewToClip
     float thickness = _FluidThickness.Load(int3(pixel, 0));
 
     // Refraction: the scene behind, displaced along the normal's screen slope by the liquid's depth.
-    int2 refracted = clamp(pixel + int2(float2(n.x, -n.y) * thickness * _RefractionStrength), int2(0, 0), int2(screen) - 1);
+    int2 refracted = clamp(pixel + int2(float2(n.x, -PixelRowsDown * n.y) * thickness * _RefractionStrength), int2(0, 0), int2(screen) - 1);
     float3 transmitted = _FluidBackground.Load(int3(refracted, 0)).rgb * exp(-_Absorption.rgb * thickness);
 
     // Reflection of a sky that brightens towards the zenith; view-space vectors go back to the world

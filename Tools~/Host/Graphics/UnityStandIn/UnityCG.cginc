@@ -10,6 +10,9 @@ float4x4 unity_MatrixV;
 float4x4 glstate_matrix_projection;
 float4 _ScreenParams;   // width, height, 1 + 1/width, 1 + 1/height
 
+// As on D3D, Metal and Vulkan: SV_Position's rows run down from the top of the target.
+#define UNITY_UV_STARTS_AT_TOP 1
+
 #define UNITY_MATRIX_VP unity_MatrixVP
 #define UNITY_MATRIX_V unity_MatrixV
 #define UNITY_MATRIX_P glstate_matrix_projection
