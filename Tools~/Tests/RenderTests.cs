@@ -204,6 +204,7 @@ namespace Rill.Sph.Tests.Host
             using var surface = new ScreenSpaceSurface(context);
             using RenderTexture background = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
             using RenderTexture target = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            using RenderTexture sceneDepth = context.CreateTexture(Width, Height, Format.R32Sfloat);
             const float spacing = 0.1f;
             var block = new List<Vector4>();
             for (int i = 0; i < 10; i++)
@@ -218,7 +219,9 @@ namespace Rill.Sph.Tests.Host
             context.SetCamera(camera, Width, Height);
             context.SetRenderTarget(new[] { background }, null);
             context.ClearRenderTarget(new Vector4(0.5f, 0.5f, 0.5f, 1));
-            surface.Draw(positions, block.Count, spacing, Matrix4x4.Identity, background, target);
+            context.SetRenderTarget(new[] { sceneDepth }, null);
+            context.ClearRenderTarget(Vector4.One);
+            surface.Draw(positions, block.Count, spacing, Matrix4x4.Identity, background, sceneDepth, target);
             float[] depth = context.ReadFloats(surface.SmoothedDepth);
 
             bool Liquid(int x, int y) => depth[y * Width + x] < ScreenSpaceSurface.NoFluid;
@@ -251,6 +254,43 @@ namespace Rill.Sph.Tests.Host
                 .Select(x => MathF.Abs(d[y * Width + x - 1] - 2 * d[y * Width + x] + d[y * Width + x + 1]))).Average();
             Assert.That(Roughness(raw), Is.GreaterThan(0), "the impostors are spheres, not a plane");
             Assert.That(Roughness(depth), Is.LessThan(0.25f * Roughness(raw)), "smoothed against raw roughness over the top face");
+        }
+
+        [Test]
+        public void TheSceneInFrontHidesTheLiquid()
+        {
+            using var context = new GraphicsContext(Gpu.Device);
+            using var surface = new ScreenSpaceSurface(context);
+            using RenderTexture background = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            using RenderTexture target = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
+            using RenderTexture sceneDepth = context.CreateTexture(Width, Height, Format.R32Sfloat);
+            const float spacing = 0.1f;
+            var block = new List<Vector4>();
+            for (int i = 0; i < 8; i++)
+                for (int j = 0; j < 8; j++)
+                    for (int k = 0; k < 8; k++)
+                        block.Add(new Vector4(-0.35f + i * spacing, -0.35f + j * spacing, -0.35f + k * spacing, 0));
+            using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, block.Count, 16);
+            positions.SetData(block.ToArray());
+            var camera = new HostCamera { Position = new Vector3(0, 0, -2.5f), Target = Vector3.Zero, FieldOfView = 40 };
+            context.SetCamera(camera, Width, Height);
+            context.SetRenderTarget(new[] { background }, null);
+            context.ClearRenderTarget(new Vector4(0.5f, 0.5f, 0.5f, 1));
+            // A wall 1.5 m from the camera, in front of the block, over the left half of the picture only.
+            var (_, _, wallDepth) = camera.WorldToPixel(new Vector3(0, 0, -1f), Width, Height);
+            context.SetRenderTarget(new[] { sceneDepth }, null);
+            context.ClearRenderTarget(Vector4.One);
+            context.ClearRenderTarget(new Vector4(wallDepth), area: (0, 0, Width / 2, Height));
+            surface.Draw(positions, block.Count, spacing, Matrix4x4.Identity, background, sceneDepth, target);
+            float[] depth = context.ReadFloats(surface.SmoothedDepth);
+            float[] thickness = context.ReadFloats(surface.Thickness);
+
+            int Count(Func<int, int, bool> where) =>
+                Enumerable.Range(0, Width * Height).Count(i => where(i % Width, i / Width));
+            Assert.That(Count((x, y) => x < Width / 2 && (depth[y * Width + x] < ScreenSpaceSurface.NoFluid || thickness[y * Width + x] > 0)), Is.EqualTo(0),
+                "liquid depth or thickness behind the wall");
+            Assert.That(Count((x, y) => x >= Width / 2 && depth[y * Width + x] < ScreenSpaceSurface.NoFluid), Is.GreaterThan(Width * Height / 20),
+                "liquid where nothing stands in front");
         }
 
         static HashSet<int> Fill(Func<int, int, bool> inside, int x0, int y0)

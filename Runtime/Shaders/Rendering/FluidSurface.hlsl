@@ -17,6 +17,7 @@ float _ThicknessScale;                 // sum of sphere chords -> liquid depth: 
 Texture2D<float> _FluidDepth;          // eye depth (m), NoFluid where there is none
 Texture2D<float> _FluidThickness;      // m of liquid along the view ray
 Texture2D<float4> _FluidBackground;    // the scene behind, as the camera drew it
+Texture2D<float> _CameraDepthTexture;  // the scene's device depth, as the camera drew it
 float4 _FilterDirection;               // (1, 0) or (0, 1): the filter runs along rows, then columns
 float _FilterRadius;                   // Gaussian sigma in world units (m)
 float _FilterRange;                    // half-width of the narrow range (m)
@@ -59,14 +60,16 @@ ImpostorVaryings ImpostorVertex(uint vertexID, float4x4 worldToView, float4x4 vi
     return o;
 }
 
-// The sphere's front point under this pixel, or false outside its outline.
+// The sphere's front point under this pixel, or false outside its outline or behind the scene's
+// nearest surface there (so that neither depth nor thickness shows through what stands in front).
 bool SpherePoint(ImpostorVaryings i, out float3 positionVS, out float chord)
 {
     float r2 = dot(i.corner, i.corner);
     float nz = sqrt(saturate(1 - r2));
     positionVS = i.centreVS + _ParticleRadius * float3(i.corner, nz);
     chord = 2 * _ParticleRadius * nz;
-    return r2 <= 1;
+    float sceneDepth = LinearEyeDepth(_CameraDepthTexture.Load(int3(i.positionCS.xy, 0)));
+    return r2 <= 1 && -positionVS.z < sceneDepth;
 }
 
 float ImpostorDepth(ImpostorVaryings i, float4x4 viewToClip, out float depth)

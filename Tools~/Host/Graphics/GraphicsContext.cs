@@ -76,6 +76,8 @@ namespace Rill.Sph.Host.Graphics
             SetGlobalMatrix("glstate_matrix_projection", camera.Projection(width, height));
             SetGlobalMatrix("unity_MatrixVP", camera.WorldToClip(width, height));
             SetGlobalVector("_ScreenParams", new Vector4(width, height, 1 + 1f / width, 1 + 1f / height));
+            float x = 1 - camera.Far / camera.Near, y = camera.Far / camera.Near;
+            SetGlobalVector("_ZBufferParams", new Vector4(x, y, x / camera.Far, y / camera.Far));
         }
 
         public void SetRenderTarget(RenderTexture[] colours, RenderTexture depth)
@@ -119,8 +121,9 @@ namespace Rill.Sph.Host.Graphics
             inRenderPass = true;
         }
 
-        /// <summary>Clears every colour attachment of the render target to `colour` (unless null) and the depth to the far plane.</summary>
-        public void ClearRenderTarget(Vector4? colour, bool depth = true)
+        /// <summary>Clears every colour attachment of the render target to `colour` (unless null) and the depth to
+        /// the far plane, within `area` (x, y from the top left, width, height) or everywhere.</summary>
+        public void ClearRenderTarget(Vector4? colour, bool depth = true, (int x, int y, int width, int height)? area = null)
         {
             RequireRenderPass();
             int colours = colour == null ? 0 : targetKey.Split('|')[0].Split(',', StringSplitOptions.RemoveEmptyEntries).Length;
@@ -131,7 +134,8 @@ namespace Rill.Sph.Host.Graphics
             if (depth && targetKey.EndsWith("|depth"))
                 clears[n++] = new ClearAttachment(ImageAspectFlags.DepthBit, 0, new ClearValue(depthStencil: new ClearDepthStencilValue(1f, 0)));
             if (n == 0) return;
-            var rect = new ClearRect(new Rect2D(new Offset2D(0, 0), new Extent2D((uint)targetWidth, (uint)targetHeight)), 0, 1);
+            var (ax, ay, aw, ah) = area ?? (0, 0, targetWidth, targetHeight);
+            var rect = new ClearRect(new Rect2D(new Offset2D(ax, ay), new Extent2D((uint)aw, (uint)ah)), 0, 1);
             Vk.CmdClearAttachments(cb, (uint)n, clears, 1, &rect);
         }
 

@@ -22,7 +22,7 @@ namespace Rill.Sph.Host.Graphics
         readonly GraphicsContext context;
         readonly HostShader backdropShader;
         readonly HostMaterial backdrop;
-        readonly RenderTexture background, colour, depth;
+        readonly RenderTexture background, sceneDepth, colour, depth;
         public readonly HostCamera Camera;
         public readonly Box Container;
         public ParticleSpheres Spheres { get; }
@@ -38,6 +38,8 @@ namespace Rill.Sph.Host.Graphics
             backdropShader = new HostShader(context, System.IO.Path.Combine(HostShader.StandInDirectory(context.Device.Compiler.ShaderDirectory), "..", "Shaders", "Backdrop.shader"));
             backdrop = new HostMaterial(backdropShader);
             background = context.CreateTexture(width, height, Format.R8G8B8A8Srgb);
+            // The backdrop is the far plane: nothing of the scene stands in front of the liquid.
+            sceneDepth = context.CreateTexture(width, height, Format.R32Sfloat);
             colour = context.CreateTexture(width, height, Format.R8G8B8A8Srgb);
             depth = context.CreateTexture(width, height, Format.D32Sfloat);
             Spheres = new ParticleSpheres(context, subdivisions);
@@ -71,7 +73,11 @@ namespace Rill.Sph.Host.Graphics
                 Spheres.Draw(context, positions, velocities, count, spacing, Matrix4x4.Identity);
             }
             else
-                Surface.Draw(positions, count, spacing, Matrix4x4.Identity, background, colour);
+            {
+                context.SetRenderTarget(new[] { sceneDepth }, null);
+                context.ClearRenderTarget(Vector4.One);
+                Surface.Draw(positions, count, spacing, Matrix4x4.Identity, background, sceneDepth, colour);
+            }
         }
 
         /// <summary>The picture as RGBA bytes, row 0 at the top.</summary>
@@ -82,7 +88,7 @@ namespace Rill.Sph.Host.Graphics
             Surface.Dispose();
             Spheres.Dispose();
             backdropShader.Dispose();
-            foreach (RenderTexture t in new[] { background, colour, depth }) t.Dispose();
+            foreach (RenderTexture t in new[] { background, sceneDepth, colour, depth }) t.Dispose();
         }
     }
 }

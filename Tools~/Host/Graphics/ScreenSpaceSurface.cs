@@ -45,8 +45,9 @@ namespace Rill.Sph.Host.Graphics
         public RenderTexture SmoothedDepth => smoothedTwice;
         public RenderTexture Thickness => thickness;
 
-        /// <summary>Draws the liquid over `background` into `target` (both of the target's size).</summary>
-        public void Draw(IComputeBuffer positions, int count, float spacing, Matrix4x4 boxToWorld, RenderTexture background, RenderTexture target)
+        /// <summary>Draws the liquid over `background`, hidden where `sceneDepth` (device depth, R32F) is nearer, into
+        /// `target` (all of the target's size).</summary>
+        public void Draw(IComputeBuffer positions, int count, float spacing, Matrix4x4 boxToWorld, RenderTexture background, RenderTexture sceneDepth, RenderTexture target)
         {
             if (count < 1 || count > positions.Count)
                 throw new ArgumentOutOfRangeException(nameof(count), count, $"particle count must be in 1..{positions.Count}");
@@ -65,6 +66,7 @@ namespace Rill.Sph.Host.Graphics
             material.SetVector("_LightDirection", new Vector4(Vector3.Normalize(LightDirection), 0));
             // Every pass's uniform block holds every loose uniform, the filter's direction included.
             material.SetVector("_FilterDirection", new Vector4(1, 0, 0, 0));
+            material.SetTexture("_CameraDepthTexture", sceneDepth);
 
             context.SetRenderTarget(new[] { eyeDepth }, depthBuffer);
             context.ClearRenderTarget(new Vector4(NoFluid));

@@ -9,6 +9,7 @@ float4x4 unity_MatrixVP;
 float4x4 unity_MatrixV;
 float4x4 glstate_matrix_projection;
 float4 _ScreenParams;   // width, height, 1 + 1/width, 1 + 1/height
+float4 _ZBufferParams;  // from device depth to eye depth: 1 - far/near, far/near, x/far, y/far (depth not reversed)
 
 // As on D3D, Metal and Vulkan: SV_Position's rows run down from the top of the target.
 #define UNITY_UV_STARTS_AT_TOP 1
@@ -16,5 +17,11 @@ float4 _ScreenParams;   // width, height, 1 + 1/width, 1 + 1/height
 #define UNITY_MATRIX_VP unity_MatrixVP
 #define UNITY_MATRIX_V unity_MatrixV
 #define UNITY_MATRIX_P glstate_matrix_projection
+
+// Eye depth (m) of a device depth, as UnityCG.cginc's.
+float LinearEyeDepth(float z)
+{
+    return 1.0 / (_ZBufferParams.z * z + _ZBufferParams.w);
+}
 
 #endif
