@@ -276,10 +276,12 @@ namespace Rill.Sph.Tests.Host
             context.SetCamera(camera, Width, Height);
             context.SetRenderTarget(new[] { background }, null);
             context.ClearRenderTarget(new Vector4(0.5f, 0.5f, 0.5f, 1));
-            // A wall 1.5 m from the camera, in front of the block, over the left half of the picture only.
+            // A wall 1.5 m from the camera, in front of the block, over the left half of the picture, and
+            // one 5 m away, behind it, over the right half.
             var (_, _, wallDepth) = camera.WorldToPixel(new Vector3(0, 0, -1f), Width, Height);
+            var (_, _, farWallDepth) = camera.WorldToPixel(new Vector3(0, 0, 2.5f), Width, Height);
             context.SetRenderTarget(new[] { sceneDepth }, null);
-            context.ClearRenderTarget(Vector4.One);
+            context.ClearRenderTarget(new Vector4(farWallDepth));
             context.ClearRenderTarget(new Vector4(wallDepth), area: (0, 0, Width / 2, Height));
             surface.Draw(positions, block.Count, spacing, Matrix4x4.Identity, background, sceneDepth, target);
             float[] depth = context.ReadFloats(surface.SmoothedDepth);
@@ -290,7 +292,7 @@ namespace Rill.Sph.Tests.Host
             Assert.That(Count((x, y) => x < Width / 2 && (depth[y * Width + x] < ScreenSpaceSurface.NoFluid || thickness[y * Width + x] > 0)), Is.EqualTo(0),
                 "liquid depth or thickness behind the wall");
             Assert.That(Count((x, y) => x >= Width / 2 && depth[y * Width + x] < ScreenSpaceSurface.NoFluid), Is.GreaterThan(Width * Height / 20),
-                "liquid where nothing stands in front");
+                "liquid in front of the far wall");
         }
 
         static HashSet<int> Fill(Func<int, int, bool> inside, int x0, int y0)
