@@ -45,6 +45,8 @@ namespace Rill.Sph
                 camera.AddCommandBuffer(Event, cmd);
                 buffers.Add(camera, cmd);
             }
+            // The surface hides behind what the scene's depth puts in front of it.
+            camera.depthTextureMode |= DepthTextureMode.Depth;
             cmd.Clear();
             foreach (FluidRenderer renderer in FluidRenderer.SurfaceRenderers)
                 renderer.RecordSurface(cmd, BuiltinRenderTextureType.CameraTarget, camera.pixelWidth, camera.pixelHeight);

@@ -20,8 +20,10 @@ namespace Rill.Sph.Universal
 
         public override void AddRenderPasses(ScriptableRenderer renderer, ref RenderingData renderingData)
         {
-            if (FluidRenderer.SurfaceRenderers.Count > 0)
-                renderer.EnqueuePass(pass);
+            if (FluidRenderer.SurfaceRenderers.Count == 0) return;
+            // The surface hides behind what the scene's depth (_CameraDepthTexture) puts in front of it.
+            pass.ConfigureInput(ScriptableRenderPassInput.Depth);
+            renderer.EnqueuePass(pass);
         }
 
         sealed class SurfacePass : ScriptableRenderPass

@@ -15,9 +15,13 @@ namespace UnityEngine.Rendering.Universal
         public abstract void AddRenderPasses(ScriptableRenderer renderer, ref RenderingData renderingData);
     }
 
+    [System.Flags]
+    public enum ScriptableRenderPassInput { None = 0, Depth = 1 }
+
     public abstract class ScriptableRenderPass
     {
         public RenderPassEvent renderPassEvent { get => throw null; set => throw null; }
+        public void ConfigureInput(ScriptableRenderPassInput passInput) => throw null;
         public abstract void Execute(ScriptableRenderContext context, ref RenderingData renderingData);
     }
 

@@ -8,11 +8,16 @@ namespace UnityEngine
     {
         public delegate void CameraCallback(Camera cam);
         public static CameraCallback onPreRender;
+        public DepthTextureMode depthTextureMode { get => throw null; set => throw null; }
         public int pixelWidth => throw null;
         public int pixelHeight => throw null;
         public void AddCommandBuffer(Rendering.CameraEvent evt, Rendering.CommandBuffer buffer) => throw null;
         public void RemoveCommandBuffer(Rendering.CameraEvent evt, Rendering.CommandBuffer buffer) => throw null;
     }
+
+    // DepthTextureMode.html
+    [System.Flags]
+    public enum DepthTextureMode { None = 0, Depth = 1 }
 
     // RenderTextureFormat.html
     public enum RenderTextureFormat { DefaultHDR = 9, RFloat = 14 }
