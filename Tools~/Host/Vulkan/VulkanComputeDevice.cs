@@ -39,6 +39,11 @@ namespace Rill.Sph.Host.Vulkan
         readonly Dictionary<string, KernelTiming> timings = new Dictionary<string, KernelTiming>();
         readonly HashSet<VulkanBuffer> liveBuffers = new HashSet<VulkanBuffer>();
         internal readonly VulkanBuffer LooseConstants;
+        /// <summary>The queue the graphics path (Tools~/Host/Graphics) submits to after the kernels' work.</summary>
+        internal Queue Queue => queue;
+        internal uint QueueFamily => queueFamily;
+        /// <summary>Whether the chosen queue family also draws (true of lavapipe and of GPUs' first family).</summary>
+        internal bool QueueDraws { get; }
         public readonly ShaderCompiler Compiler;
         /// <summary>The validation layer's report, when it is on; null otherwise.</summary>
         public readonly VulkanValidation Validation;
@@ -91,6 +96,7 @@ namespace Rill.Sph.Host.Vulkan
             timestampPeriodNs = properties.Limits.TimestampPeriod;
             uniformAlignment = Math.Max(properties.Limits.MinUniformBufferOffsetAlignment, 16);
             Vk.GetPhysicalDeviceMemoryProperties(physicalDevice, out memoryProperties);
+            QueueDraws = FamilyDraws(physicalDevice, queueFamily);
 
             float priority = 1f;
             var queueInfo = new DeviceQueueCreateInfo
@@ -338,6 +344,16 @@ namespace Rill.Sph.Host.Vulkan
             family = best.family;
             timestamps = best.timestamps;
             return best.device;
+        }
+
+        bool FamilyDraws(PhysicalDevice device, uint family)
+        {
+            uint count = 0;
+            Vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, null);
+            var families = new QueueFamilyProperties[count];
+            fixed (QueueFamilyProperties* f = families)
+                Vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, f);
+            return (families[family].QueueFlags & QueueFlags.GraphicsBit) != 0;
         }
 
         internal static void Check(Result result, string call)
