@@ -21,6 +21,9 @@ namespace Rill.Sph
     {
         static readonly FluidSettings Defaults = new FluidSettings();
 
+        [Tooltip("How pressure keeps the fluid incompressible. Muller2003 is the seed's method and the default; Wcsph (Becker & Teschner 2007) and Dfsph (Bender & Koschier 2017) use the cubic spline (set the radius to twice the spacing) and run on the compute shaders only. Documentation~/methods.md.")]
+        public PressureMethod method = Defaults.Method;
+
         [Tooltip("Distance between neighbouring particles at rest (m). Each particle carries rest density × spacing³ of mass. Changing it refills the fluid.")]
         [Min(0.001f)] public float particleSpacing = Defaults.ParticleSpacing;
 
@@ -54,9 +57,18 @@ namespace Rill.Sph
         [Tooltip("How particles are put into cell order each substep. Counting is faster; Bitonic gives bit-for-bit repeatable runs.")]
         public NeighbourSort sort = Defaults.Sort;
 
+        [Tooltip("Dfsph's error bounds, iteration limits and warm start; read only when Method is Dfsph.")]
+        public DfsphSettings dfsph = new DfsphSettings();
+
+        [Tooltip("Wcsph's speed of sound; read only when Method is Wcsph.")]
+        public WcsphSettings wcsph = new WcsphSettings();
+
         /// <summary>The core settings, gravity still in world space.</summary>
         public FluidSettings ToSettings() => new FluidSettings
         {
+            Method = method,
+            Dfsph = (dfsph ?? new DfsphSettings()).Clone(),
+            Wcsph = (wcsph ?? new WcsphSettings()).Clone(),
             ParticleSpacing = particleSpacing,
             SmoothingRadius = smoothingRadius,
             RestDensity = restDensity,
@@ -74,6 +86,9 @@ namespace Rill.Sph
 
         public void ApplyPreset(FluidPreset preset)
         {
+            method = Defaults.Method;
+            dfsph = new DfsphSettings();
+            wcsph = new WcsphSettings();
             particleSpacing = Defaults.ParticleSpacing;
             smoothingRadius = Defaults.SmoothingRadius;
             restDensity = Defaults.RestDensity;
@@ -89,9 +104,18 @@ namespace Rill.Sph
 
         /// <summary>Whether these are the values s was made from: running simulators compare each frame, so edits from the inspector and from scripts both take effect.</summary>
         public bool Matches(FluidSettings s) =>
+            s.Method == method && SameDfsph(s.Dfsph) && s.Wcsph.SoundSpeed == (wcsph ?? new WcsphSettings()).SoundSpeed &&
             s.ParticleSpacing == particleSpacing && s.SmoothingRadius == smoothingRadius && s.RestDensity == restDensity &&
             s.Stiffness == stiffness && s.Viscosity == viscosity && s.TimeStep == timeStep &&
             s.AdaptiveTimeStep == adaptiveTimeStep && s.CourantNumber == courantNumber && s.Restitution == restitution &&
             s.Gravity.X == gravity.x && s.Gravity.Y == gravity.y && s.Gravity.Z == gravity.z && s.Sort == sort;
+
+        bool SameDfsph(DfsphSettings d)
+        {
+            DfsphSettings a = dfsph ?? new DfsphSettings();
+            return d.MaxDensityError == a.MaxDensityError && d.MaxDivergenceError == a.MaxDivergenceError &&
+                   d.MinDensityIterations == a.MinDensityIterations && d.MinDivergenceIterations == a.MinDivergenceIterations &&
+                   d.MaxIterations == a.MaxIterations && d.DivergenceSolve == a.DivergenceSolve && d.WarmStart == a.WarmStart;
+        }
     }
 }

@@ -25,6 +25,7 @@ namespace Rill.Sph
         public BurstFluidSolver(FluidScene scene)
         {
             scene.ThrowIfInvalid();
+            RequireMuller2003(scene.Settings);
             Container = scene.Container;
             settings = scene.Settings.Clone();
 
@@ -63,6 +64,7 @@ namespace Rill.Sph
         /// <summary>Replaces the settings, as FluidSolver.ApplySettings does.</summary>
         public void ApplySettings(FluidSettings newSettings)
         {
+            RequireMuller2003(newSettings);
             var problems = new List<SettingsProblem>(newSettings.Validate());
             if (problems.Count == 0)
                 CellGrid.CheckCellCount(Container, newSettings.SmoothingRadius, problems);
@@ -174,5 +176,12 @@ namespace Rill.Sph
             => new NativeArray<T>(Math.Max(length, 1), Allocator.Persistent);
 
         static System.Numerics.Vector4 ToVector(float4 v) => new System.Numerics.Vector4(v.x, v.y, v.z, v.w);
+
+        // The jobs mirror the Muller2003 kernels; Wcsph and Dfsph run on the compute shaders only (so far).
+        static void RequireMuller2003(FluidSettings s)
+        {
+            if (s.Method != PressureMethod.Muller2003)
+                throw new ArgumentException($"Method = {s.Method}: the Burst solver runs Muller2003 only; use the Compute Shaders backend for {s.Method}", "Method");
+        }
     }
 }

@@ -165,7 +165,7 @@ namespace Rill.Sph.Core
             bool clocked = method.UsesClock(settings);
             if (clocked && context.Clock == null)
             {
-                context.Clock = new StepClock(device, particles, context.Densities, context.Forces);
+                context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
                 Bind();
             }
             for (int s = 0; s < substeps; s++)
@@ -280,7 +280,7 @@ namespace Rill.Sph.Core
         {
             method = PressureSolver.Create(settings.Method, context, settings);
             if (method.UsesClock(settings) && context.Clock == null)
-                context.Clock = new StepClock(device, particles, context.Densities, context.Forces);
+                context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
         }
 
         void CreateSpatialSort()

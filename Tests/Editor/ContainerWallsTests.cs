@@ -139,6 +139,29 @@ namespace Rill.Sph.Tests
                 Assert.That(fluid + ContainerWalls.Sample(x, box, H, 0).VolumeFraction, Is.GreaterThan(1.01), "without the offset the first layer is compressed");
         }
 
+        [TestCase(2, 0.997)]
+        [TestCase(3, 0.992)]
+        public void ALatticeInAnEdgeOrCornerIsNearRestDensityWithTheOffset(int walls, double expected)
+        {
+            // The first-layer particle where two (or three) walls meet, h = 2 s: the union of the offset
+            // half-spaces leaves it within 1 % of rho0, where a sum of the walls would read 1.095 (1.170).
+            const double s = H / 2;
+            double offset = ContainerWalls.WallOffset(s, H);
+            var box = new Box(new Vector3(0, 0, walls == 3 ? 0 : -1), new Vector3(1, 1, 1));
+            var x = new Double3(0.5 * s, 0.5 * s, walls == 3 ? 0.5 * s : 0.5);
+            double fluid = 0;
+            for (int i = 0; i <= 6; i++)
+            for (int j = 0; j <= 6; j++)
+            for (int k = -30; k <= 30; k++)
+            {
+                var xj = new Double3((i + 0.5) * s, (j + 0.5) * s, walls == 3 ? (k + 0.5) * s : 0.5 + k * s);
+                if (walls == 3 && k < 0) continue;
+                fluid += s * s * s * Kernel.W((x - xj).Length);
+            }
+            double total = fluid + ContainerWalls.Sample(x, box, H, offset).VolumeFraction;
+            Assert.That(total, Is.EqualTo(expected).Within(0.002));
+        }
+
         [Test]
         public void WhereTwoWallsMeetTheirVolumesAreTheUnionNotTheSum()
         {

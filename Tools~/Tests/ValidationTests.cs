@@ -66,6 +66,22 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
+        public void TheDfsphDamBreakStaysIncompressibleAndTracksTheExperiment()
+        {
+            // 2,048 particles to T = 3. Measured on lavapipe: the front 9.3 % ahead of Martin & Moyce on average
+            // (14.5 % at most), mean compression 0.07 %, 3.6 density and 1.4 divergence iterations per step.
+            Cases.DamBreakResult dam = Cases.DamBreak(Gpu.Device, Cases.DamBreakScene(CaseSize.Small, method: PressureMethod.Dfsph));
+            TestContext.Progress.WriteLine($"Dfsph dam break: {dam.Particles} particles, front error mean {dam.MeanError:P1} max {dam.MaxError:P1}, " +
+                                           $"compression {dam.Final.MeanCompression:P3}, penetrations {dam.Final.Penetrations}");
+            Assert.That(dam.Final.NanCount + dam.Final.OutsideCount, Is.EqualTo(0));
+            Assert.That(dam.Final.MeanCompression, Is.LessThanOrEqualTo(0.002), "the constant-density solve holds");
+            for (int i = 1; i < dam.Front.Count; i++)
+                Assert.That(dam.Front[i].Z, Is.GreaterThanOrEqualTo(dam.Front[i - 1].Z - 0.05), $"the front retreats at T = {dam.Front[i].T:0.00}");
+            Assert.That(dam.MeanError, Is.LessThan(0.15));
+            Assert.That(dam.MaxError, Is.LessThan(0.2));
+        }
+
+        [Test]
         public void EveryHardCaseFinishesCleanlyOrIsRefused()
         {
             foreach (var (name, scene, duration, speedScale) in HardCases.All())

@@ -17,7 +17,8 @@ namespace Rill.Sph.Core
         readonly int reduceKernel, chooseKernel, blockCount;
         readonly IComputeBuffer maxima;
 
-        public StepClock(IComputeDevice device, ParticleBuffers p, IComputeBuffer densities, IComputeBuffer forces)
+        /// <param name="firstStep">dt "of the last substep" before the first one (TimeStep): what a solve that runs before this substep's dt is chosen sees.</param>
+        public StepClock(IComputeDevice device, ParticleBuffers p, IComputeBuffer densities, IComputeBuffer forces, float firstStep)
         {
             shader = device.LoadShader("TimeStep");
             reduceKernel = shader.FindKernel("ReduceMotion");
@@ -27,6 +28,7 @@ namespace Rill.Sph.Core
             {
                 maxima = device.CreateBuffer(ComputeBufferKind.Structured, blockCount, 16);
                 Clock = device.CreateBuffer(ComputeBufferKind.Structured, 2, 16);
+                Clock.SetData(new[] { new Vector4(firstStep, 0, 0, 0), Vector4.Zero });
             }
             catch
             {

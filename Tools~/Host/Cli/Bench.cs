@@ -10,9 +10,10 @@ using Rill.Sph.Host.Vulkan;
 namespace Rill.Sph.Host.Cli
 {
     /// <summary>
-    /// `rill bench`: ms per step and per kernel of the dam-break sample at several particle counts and
-    /// two kernel radii, on the current device. The block is refilled at the spacing that gives the
-    /// count; h = ratio x spacing.
+    /// `rill bench [--method muller2003|wcsph|dfsph]`: ms per step and per kernel of the dam-break sample at
+    /// several particle counts, on the current device. The block is refilled at the spacing that gives the
+    /// count; h = ratio x spacing (two ratios for Muller2003, 2 for the cubic spline of Wcsph and Dfsph, whose
+    /// settings are FluidSettings.Water's). Dfsph rows add the iterations per step.
     /// </summary>
     public static class Bench
     {
@@ -25,25 +26,43 @@ namespace Rill.Sph.Host.Cli
             string outDir = options.String("--out") ?? "out/bench";
             long steps = options.Long("--steps", 1, 100000) ?? 20;
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
+            string methodText = options.String("--method") ?? "muller2003";
             options.ThrowIfUnused();
+            PressureMethod method = methodText switch
+            {
+                "muller2003" => PressureMethod.Muller2003,
+                "wcsph" => PressureMethod.Wcsph,
+                "dfsph" => PressureMethod.Dfsph,
+                _ => throw new UsageException($"--method {methodText}: must be muller2003, wcsph or dfsph"),
+            };
+            double[] ratios = method == PressureMethod.Muller2003 ? Ratios : new[] { 2.0 };
             int[] sizes = ParseSizes(sizesText);
 
             SceneFile.Loaded sample = SceneFile.Load(Commands.SamplePath("dam-break.json"));
             Directory.CreateDirectory(outDir);
             using var device = new VulkanComputeDevice();
-            stdout.WriteLine($"device: {device.Name} ({device.DeviceType}); dam-break sample, {steps} steps after {WarmUpSteps} warm-up steps");
+            stdout.WriteLine($"device: {device.Name} ({device.DeviceType}); dam-break sample, {method}, {steps} steps after {WarmUpSteps} warm-up steps");
             stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
 
             var rows = new List<Dictionary<string, object>>();
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
-            foreach (double ratio in Ratios)
+            foreach (double ratio in ratios)
                 foreach (int target in sizes)
                 {
                     FluidScene scene = Resized(sample.Scene, target, ratio);
+                    if (method != PressureMethod.Muller2003)
+                    {
+                        FluidSettings water = FluidSettings.Water();
+                        water.Method = method;
+                        water.ParticleSpacing = scene.Settings.ParticleSpacing;
+                        water.SmoothingRadius = scene.Settings.SmoothingRadius;
+                        scene.Settings = water;
+                    }
                     scene.Settings.Sort = sort;
                     var row = Measure(device, scene, steps);
                     row["ratio"] = ratio;
                     row["sort"] = sort.ToString().ToLowerInvariant();
+                    row["method"] = method.ToString().ToLowerInvariant();
                     rows.Add(row);
                     var kernels = (Dictionary<string, double>)row["kernelMsPerStep"];
                     string slowest = string.Join(", ", kernels.OrderByDescending(k => k.Value).Take(3).Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.00}"));
@@ -52,7 +71,7 @@ namespace Rill.Sph.Host.Cli
                 }
 
             string path = Path.Combine(outDir, "bench.json");
-            Report.Write(path, new Dictionary<string, object> { ["device"] = device.Name, ["deviceType"] = device.DeviceType.ToString(), ["steps"] = steps, ["runs"] = rows });
+            Report.Write(path, new Dictionary<string, object> { ["device"] = device.Name, ["deviceType"] = device.DeviceType.ToString(), ["method"] = methodText, ["steps"] = steps, ["runs"] = rows });
             stdout.WriteLine($"wrote {path}");
             return 0;
         }
@@ -125,6 +144,10 @@ namespace Rill.Sph.Host.Cli
                 ["bytesPerParticle"] = (double)particleBytes / solver.ParticleCount,
                 ["cellTableBytes"] = cellBytes,
                 ["cells"] = solver.Grid.CellCount,
+                ["dfsphIterations"] = solver.Method == PressureMethod.Dfsph
+                    ? new Dictionary<string, double> { ["density"] = solver.MeanIterations.density, ["divergence"] = solver.MeanIterations.divergence }
+                    : null,
+                ["simulatedSecondsPerStep"] = solver.SimulatedTime / solver.StepCount,
             };
         }
     }

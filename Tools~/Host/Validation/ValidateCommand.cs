@@ -47,6 +47,9 @@ namespace Rill.Sph.Host.Validation
             foreach (CaseResult r in DamBreakRows(dam)) Add(r);
             Plots.DamBreak(Path.Combine(outDir, "dam-break-front.png"), dam);
 
+            foreach (PressureMethod method in new[] { PressureMethod.Dfsph, PressureMethod.Wcsph })
+                foreach (CaseResult r in MethodRows(device, method, size)) Add(r);
+
             Add(MomentumRow(Cases.Momentum(device, size)));
             Cases.EnergyResult energy = Cases.Energy(device, size);
             Add(new CaseResult("conservation: energy, inviscid, reflecting walls", $"total x{1 + energy.RelativeDrift:0.##} in 1 s", "", true)
@@ -78,7 +81,7 @@ namespace Rill.Sph.Host.Validation
 
         public static Dictionary<string, object> TankData(Cases.TankResult t) => new Dictionary<string, object>
         {
-            ["stiffness"] = t.Stiffness, ["height"] = t.Height, ["profileError"] = t.ProfileError, ["pressureSlope"] = t.PressureSlope,
+            ["method"] = t.Method.ToString(), ["stiffness"] = t.Stiffness, ["height"] = t.Height, ["profileError"] = t.ProfileError, ["pressureSlope"] = t.PressureSlope,
             ["meanDensityError"] = t.MeanDensityError, ["residualSpeed"] = t.ResidualSpeed, ["rmsSpeed"] = t.RmsSpeed, ["wallSeconds"] = t.WallSeconds,
             ["profile"] = t.Profile.Select(p => new[] { p.depth, p.pressure, p.reference }).ToList(),
         };
@@ -116,6 +119,37 @@ namespace Rill.Sph.Host.Validation
                     ["compared"] = d.Compared.Select(c => new[] { c.T, c.measured, c.simulated }).ToList(),
                 },
             };
+
+        /// <summary>
+        /// The incompressible and weakly compressible methods on the tank and the dam break: reported as targets
+        /// (issue 7's: DFSPH mean compression <= 0.1 %, pressure slope within 5 % of rho0 g, the front within 5 %
+        /// of Martin &amp; Moyce on average, no penetration), with the penetrations and spray contacts they had.
+        /// </summary>
+        public static IEnumerable<CaseResult> MethodRows(VulkanComputeDevice device, PressureMethod method, CaseSize size)
+        {
+            string name = method.ToString();
+            Cases.TankResult tank = Cases.Tank(device, CaseSize.Small, 0, method: method);
+            yield return new CaseResult($"{name} tank: pressure slope, compression, penetrations",
+                $"slope x{tank.PressureSlope:0.00}, compression {100 * tank.Final.MeanCompression:0.###}%, RMS {tank.RmsSpeed:0.###} m/s, pen. {tank.Final.Penetrations}",
+                "slope 0.95..1.05, <= 0.1%, 0", Math.Abs(tank.PressureSlope - 1) <= 0.05 && tank.Final.MeanCompression <= 0.001 && tank.Final.Penetrations == 0)
+                { Kind = CaseKind.Target, Data = TankData(tank) };
+
+            Cases.DamBreakResult dam = Cases.DamBreak(device, Cases.DamBreakScene(size, method: method));
+            yield return new CaseResult($"{name} dam break: front against Martin & Moyce ({dam.Particles} p.)",
+                $"mean {100 * dam.MeanError:0.#}%, max {100 * dam.MaxError:0.#}%, pen. {dam.Final.Penetrations}, spray {dam.Final.SprayContacts}",
+                "mean <= 5%, max <= 10%, 0 pen.", dam.MeanError <= 0.05 && dam.MaxError <= 0.10 && dam.Final.Penetrations == 0)
+            {
+                Kind = CaseKind.Target,
+                Data =
+                {
+                    ["particles"] = dam.Particles, ["maxError"] = dam.MaxError, ["meanError"] = dam.MeanError, ["wallSeconds"] = dam.WallSeconds,
+                    ["simulatedSeconds"] = dam.SimulatedSeconds, ["meanCompression"] = dam.Final.MeanCompression,
+                    ["penetrations"] = dam.Final.Penetrations, ["sprayContacts"] = dam.Final.SprayContacts,
+                    ["compared"] = dam.Compared.Select(c => new[] { c.T, c.measured, c.simulated }).ToList(),
+                },
+            };
+            yield return new CaseResult($"{name} dam break: no NaN, none outside", $"NaN {dam.Final.NanCount}, outside {dam.Final.OutsideCount}", "0, 0", Runner.Healthy(dam.Final));
+        }
 
         public static CaseResult MomentumRow((double drift, double scale, bool reachedWall) m) =>
             new CaseResult("conservation: momentum, free blob, 500 steps", $"|dP| = {m.drift / m.scale:E2} sum m|v|", $"<= {MomentumLimit:E0}",
