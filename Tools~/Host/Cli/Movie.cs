@@ -101,29 +101,9 @@ namespace Rill.Sph.Host.Cli
             args.AddRange(Enumerable.Range(0, frames).Select(FramePath));
             args.Add("-o");
             args.Add(moviePath);
-            Run("img2webp", args);
+            ExternalTool.Run("img2webp", args, "webp", moviePath);
             if (StillFrame >= 0) File.Copy(FramePath(StillFrame), stillPath, overwrite: true);
             Directory.Delete(framesDirectory, recursive: true);
-        }
-
-        static void Run(string program, IEnumerable<string> args)
-        {
-            var info = new ProcessStartInfo(program) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
-            foreach (string a in args) info.ArgumentList.Add(a);
-            Process process;
-            try
-            {
-                process = Process.Start(info);
-            }
-            catch (System.ComponentModel.Win32Exception e)
-            {
-                throw new InvalidOperationException($"{program} is not installed (apt-get install webp): {e.Message}");
-            }
-            var stderr = process.StandardError.ReadToEndAsync();
-            process.StandardOutput.ReadToEnd();
-            process.WaitForExit();
-            if (process.ExitCode != 0)
-                throw new InvalidOperationException($"{program} failed: {stderr.Result}");
         }
 
         public void Dispose()

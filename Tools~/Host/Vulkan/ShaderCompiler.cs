@@ -155,25 +155,6 @@ namespace Rill.Sph.Host.Vulkan
 
         static readonly Lazy<string> GlslangVersion = new Lazy<string>(() => Run("glslangValidator", new[] { "--version" }, "--version"));
 
-        static string Run(string program, IEnumerable<string> args, string what)
-        {
-            var info = new ProcessStartInfo(program) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
-            foreach (string a in args) info.ArgumentList.Add(a);
-            Process process;
-            try
-            {
-                process = Process.Start(info);
-            }
-            catch (System.ComponentModel.Win32Exception e)
-            {
-                throw new InvalidOperationException($"{program} is not installed (apt-get install glslang-tools): {e.Message}");
-            }
-            string stdout = process.StandardOutput.ReadToEnd();
-            string stderr = process.StandardError.ReadToEnd();
-            process.WaitForExit();
-            if (process.ExitCode != 0)
-                throw new InvalidOperationException($"{program} failed on {what}:\n{stdout}{stderr}");
-            return stdout;
-        }
+        static string Run(string program, IEnumerable<string> args, string what) => ExternalTool.Run(program, args, "glslang-tools", what);
     }
 }
