@@ -235,14 +235,15 @@ namespace Rill.Sph.Host.Validation
 
         /// <summary>
         /// An inviscid block dropped in a closed box with walls that reflect without loss: kinetic plus
-        /// potential plus the internal energy of the equation of state, e(rho) = k (ln(rho / rho0) + rho0 / rho - 1)
-        /// per unit mass (from de = p / rho^2 drho). Reported, not judged: the clamp at the walls and the
+        /// potential plus, for Muller2003, the internal energy of the equation of state,
+        /// e(rho) = k (ln(rho / rho0) + rho0 / rho - 1) per unit mass (from de = p / rho^2 drho); an
+        /// incompressible method stores none. Reported, not judged: the clamp at the walls and the
         /// explicit step are not energy-conserving.
         /// </summary>
-        public static EnergyResult Energy(VulkanComputeDevice device, CaseSize size)
+        public static EnergyResult Energy(VulkanComputeDevice device, CaseSize size, PressureMethod method = PressureMethod.Muller2003)
         {
             float s = size == CaseSize.Small ? 0.02f : 0.01f;
-            var settings = Water(s, 300f, 0f, (float)(2e-4 * s / 0.01));
+            FluidSettings settings = method == PressureMethod.Muller2003 ? Water(s, 300f, 0f, (float)(2e-4 * s / 0.01)) : Water(method, s, 0f);
             settings.Restitution = 1f;
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.4f, 0.4f, 0.1f)), Settings = settings };
             scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0, 0.1f, 0), new Vector3(0.16f, 0.3f, 0.1f))));
@@ -259,7 +260,8 @@ namespace Rill.Sph.Host.Validation
                     kinetic += 0.5 * m * (v.X * v.X + v.Y * v.Y + v.Z * v.Z);
                     potential += m * G * state.Positions[i].Y;
                     double rho = t == 0 ? rho0 : state.Densities[i];
-                    internalEnergy += m * k * (Math.Log(rho / rho0) + rho0 / rho - 1);
+                    if (method == PressureMethod.Muller2003)
+                        internalEnergy += m * k * (Math.Log(rho / rho0) + rho0 / rho - 1);
                 }
                 result.Series.Add((t, kinetic, potential, internalEnergy));
                 return true;

@@ -55,6 +55,9 @@ namespace Rill.Sph.Host.Validation
             Add(new CaseResult("conservation: energy, inviscid, reflecting walls", $"total x{1 + energy.RelativeDrift:0.##} in 1 s", "", true)
                 { Kind = CaseKind.Report, Data = { ["relativeDrift"] = energy.RelativeDrift } });
             Plots.Energy(Path.Combine(outDir, "energy.png"), energy);
+            Cases.EnergyResult dfsphEnergy = Cases.Energy(device, size, PressureMethod.Dfsph);
+            Add(new CaseResult("Dfsph energy: inviscid, reflecting walls", $"total x{1 + dfsphEnergy.RelativeDrift:0.####} in 1 s", "grows <= 1%",
+                dfsphEnergy.RelativeDrift <= 0.01) { Kind = CaseKind.Target, Data = { ["relativeDrift"] = dfsphEnergy.RelativeDrift } });
 
             foreach (CaseResult r in HardCaseRows(device)) Add(r);
 
