@@ -159,20 +159,23 @@ namespace Rill.Sph.Tests
 
             double dt = reference.LastTimeStep;
             var (volume, rate) = VolumeAndRate(start, reference.Velocities, scene.Container);
-            double predicted = volume.Select((v, i) => Math.Max(v + dt * rate[i] - 1, 0)).Average();
+            double predicted = volume.Select((v, i) => Math.Max(v + dt * rate[i] - Math.Max(1, v - DfsphReference.MaxStepDecompression), 0)).Average();
             // Jacobi rounds with c_i = r_i F_i overshoot (F_i counts i's own correction only), so here the
             // solve ends with no particle predicted compressed at all: both are 0.
             Assert.That(predicted, Is.EqualTo(reference.DensityError).Within(1e-12));
 
             Double3 momentum = Double3.Zero;
             foreach (Double3 v in reference.Velocities) momentum += v;
-            Assert.That(reference.Velocities.Max(v => v.Length), Is.GreaterThan(1));
+            Assert.That(reference.Velocities.Max(v => v.Length), Is.GreaterThan(0.3), "the correction sets the block moving");
             Assert.That((momentum - before).Length, Is.LessThan(1e-12 * reference.Count));
 
-            // The solve holds the density to first order in dt: the compression that the step really left is
-            // a few times the prediction, not the 9 % it started from.
+            // The solve holds the density to first order in dt, and removes at most 0.1 of compression a step:
+            // the particles 28 % over rest density come down by about that, the block's mean with them.
+            double first = MeanCompression(reference, scene.Settings.RestDensity);
             reference.Step();
-            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.LessThan(0.01));
+            double second = MeanCompression(reference, scene.Settings.RestDensity);
+            TestContext.WriteLine($"mean compression {first:P2} -> {second:P2}");
+            Assert.That(second, Is.LessThan(0.5 * first));
         }
 
         [Test]

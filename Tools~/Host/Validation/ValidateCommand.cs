@@ -172,6 +172,22 @@ namespace Rill.Sph.Host.Validation
                 {
                     Data = { ["fixedStep"] = plain.Summary, ["adaptiveStep"] = guarded.Summary, ["rescued"] = rescued },
                 };
+
+                // The same scene with Dfsph (Water's settings at the scene's spacing), judged as issue 7 asks:
+                // calm (no speed beyond ten times what the scene explains) and no penetration. A target for now.
+                FluidScene incompressible = scene.Clone();
+                FluidSettings water = FluidSettings.Water();
+                water.ParticleSpacing = scene.Settings.ParticleSpacing;
+                water.SmoothingRadius = 2 * scene.Settings.ParticleSpacing;
+                water.Gravity = scene.Settings.Gravity;
+                incompressible.Settings = water;
+                HardCases.Outcome dfsph = HardCases.Run(device, name, incompressible, duration, speedScale, adaptive: true);
+                yield return new CaseResult("Dfsph hard: " + name, dfsph.Summary + $", pen. {dfsph.Final.Penetrations}",
+                    "calm, 0 pen., or refused", dfsph.Rejected != null || (dfsph.Calm && dfsph.Final.Penetrations == 0))
+                {
+                    Kind = CaseKind.Target,
+                    Data = { ["adaptiveStep"] = dfsph.Summary, ["penetrations"] = dfsph.Final.Penetrations },
+                };
             }
         }
     }

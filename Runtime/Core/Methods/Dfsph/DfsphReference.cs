@@ -18,6 +18,12 @@ namespace Rill.Sph.Core
         /// <summary>The divergence-free solve's sum of every c it applied in the last step (m^2/s): its impulse, not a warm start.</summary>
         public readonly double[] KappaV;
 
+        /// <summary>
+        /// A substep removes at most this much compression (MAX_STEP_DECOMPRESSION of Dfsph.compute): the solve aims
+        /// at max(1, rho~_i - 0.1), so a particle far over rest density is relaxed over several steps.
+        /// </summary>
+        public const double MaxStepDecompression = 0.1;
+
         /// <summary>Half of each Jacobi correction of the constant-density solve (RELAXATION of Dfsph.compute).</summary>
         public const double Relaxation = 0.5;
 
@@ -153,7 +159,7 @@ namespace Rill.Sph.Core
 
         // The compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b (v_b = 0), the
         // residual r_i (compression only: a free surface may expand) and the next c_i. Divergence: c_i = r_i F_i.
-        // Density: c_i = Relaxation (rho~*_i - 1) F_i / dt^2 of either sign, but not below -kappa_i, so that the
+        // Density: c_i = Relaxation (rho~*_i - target_i) F_i / dt^2 of either sign, target_i = max(1, rho~_i - 0.1), but not below -kappa_i, so that the
         // pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
         // Returns the error: dt mean r_i for the divergence solve (c is then dt-free), mean r_i for density.
         double Residual(double[] kappa, bool divergence, double dt)
@@ -172,7 +178,7 @@ namespace Rill.Sph.Core
                 }
                 else
                 {
-                    double error = volumes[i] + dt * rate - 1;
+                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - MaxStepDecompression);
                     corrections[i] = Math.Max(Relaxation * error * factors[i] / (dt * dt), -kappa[i]);
                     sum += Math.Max(error, 0);
                 }
