@@ -197,6 +197,25 @@ namespace Rill.Sph.Tests.Host
     {
         const int Width = 320, Height = 240;
 
+        // n^3 particles at the given spacing, centred on the origin.
+        static List<Vector4> CentredCube(int n, float spacing)
+        {
+            float first = -0.5f * (n - 1) * spacing;
+            var block = new List<Vector4>();
+            for (int i = 0; i < n; i++)
+                for (int j = 0; j < n; j++)
+                    for (int k = 0; k < n; k++)
+                        block.Add(new Vector4(first + i * spacing, first + j * spacing, first + k * spacing, 0));
+            return block;
+        }
+
+        static IComputeBuffer Upload(List<Vector4> positions)
+        {
+            IComputeBuffer buffer = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, positions.Count, 16);
+            buffer.SetData(positions.ToArray());
+            return buffer;
+        }
+
         [Test]
         public void ABlockGivesOneConnectedSurfaceWithoutHoles()
         {
@@ -206,13 +225,8 @@ namespace Rill.Sph.Tests.Host
             using RenderTexture target = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
             using RenderTexture sceneDepth = context.CreateTexture(Width, Height, Format.R32Sfloat);
             const float spacing = 0.1f;
-            var block = new List<Vector4>();
-            for (int i = 0; i < 10; i++)
-                for (int j = 0; j < 10; j++)
-                    for (int k = 0; k < 10; k++)
-                        block.Add(new Vector4(-0.45f + i * spacing, -0.45f + j * spacing, -0.45f + k * spacing, 0));
-            using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, block.Count, 16);
-            positions.SetData(block.ToArray());
+            List<Vector4> block = CentredCube(10, spacing);
+            using IComputeBuffer positions = Upload(block);
 
             // Seen from above a corner, so that three faces and their edges are in view.
             var camera = new HostCamera { Position = new Vector3(1.6f, 1.4f, -2.2f), Target = Vector3.Zero, FieldOfView = 40 };
@@ -265,13 +279,8 @@ namespace Rill.Sph.Tests.Host
             using RenderTexture target = context.CreateTexture(Width, Height, Format.R8G8B8A8Srgb);
             using RenderTexture sceneDepth = context.CreateTexture(Width, Height, Format.R32Sfloat);
             const float spacing = 0.1f;
-            var block = new List<Vector4>();
-            for (int i = 0; i < 8; i++)
-                for (int j = 0; j < 8; j++)
-                    for (int k = 0; k < 8; k++)
-                        block.Add(new Vector4(-0.35f + i * spacing, -0.35f + j * spacing, -0.35f + k * spacing, 0));
-            using IComputeBuffer positions = Gpu.Device.CreateBuffer(ComputeBufferKind.Structured, block.Count, 16);
-            positions.SetData(block.ToArray());
+            List<Vector4> block = CentredCube(8, spacing);
+            using IComputeBuffer positions = Upload(block);
             var camera = new HostCamera { Position = new Vector3(0, 0, -2.5f), Target = Vector3.Zero, FieldOfView = 40 };
             context.SetCamera(camera, Width, Height);
             context.SetRenderTarget(new[] { background }, null);
