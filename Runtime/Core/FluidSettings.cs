@@ -89,11 +89,12 @@ namespace Rill.Sph.Core
 
         public float ParticleMass => RestDensity * ParticleSpacing * ParticleSpacing * ParticleSpacing;
 
-        /// <summary>Water with Dfsph: h = 2 spacing for the cubic spline, 0.01 Pa s, the clock on with steps up to 4 ms.</summary>
-        public static FluidSettings Water() => new FluidSettings
+        /// <summary>Water with Dfsph at this spacing: h = 2 spacing for the cubic spline, 0.01 Pa s, the clock on with steps up to 4 ms.</summary>
+        public static FluidSettings Water(float spacing = 0.02f) => new FluidSettings
         {
             Method = PressureMethod.Dfsph,
-            SmoothingRadius = 0.04f,
+            ParticleSpacing = spacing,
+            SmoothingRadius = 2 * spacing,
             Viscosity = 0.01f,
             TimeStep = 4e-3f,
             AdaptiveTimeStep = true,

@@ -26,7 +26,6 @@ namespace Rill.Sph.Core
         SpatialSort spatialSort;
         FluidSettings settings;
         CellGrid grid;
-        long densityIterations, divergenceIterations, iteratedSubsteps, solvesAtLimit;
         bool disposed;
 
         public FluidSolver(IComputeDevice device, FluidScene scene)
@@ -104,8 +103,7 @@ namespace Rill.Sph.Core
         public SolverIterations LastIterations => method.LastIterations;
 
         /// <summary>Mean iterations per substep of the constant-density and divergence-free solves, and how many solves stopped at MaxIterations.</summary>
-        public (double density, double divergence, long atLimit) MeanIterations => iteratedSubsteps == 0 ? (0, 0, 0)
-            : ((double)densityIterations / iteratedSubsteps, (double)divergenceIterations / iteratedSubsteps, solvesAtLimit);
+        public (double density, double divergence, long atLimit) MeanIterations => method.MeanIterations;
 
         /// <summary>Particle state, in the cell order of the last substep (float4 xyz; w is the method's own, e.g. Dfsph's pressure).</summary>
         public IComputeBuffer Positions => particles.Positions;
@@ -163,25 +161,14 @@ namespace Rill.Sph.Core
         {
             ThrowIfDisposed();
             bool clocked = method.UsesClock(settings);
-            if (clocked && context.Clock == null)
-            {
-                context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
+            if (EnsureClock())
                 Bind();
-            }
             for (int s = 0; s < substeps; s++)
             {
                 spatialSort.Build();
                 method.Substep(settings);
                 if (!clocked)
                     fixedStepTime += settings.TimeStep;
-                SolverIterations it = method.LastIterations;
-                if (settings.Method == PressureMethod.Dfsph)
-                {
-                    iteratedSubsteps++;
-                    densityIterations += it.Density;
-                    divergenceIterations += it.Divergence;
-                    if (it.HitLimit) solvesAtLimit++;
-                }
                 StepCount++;
             }
         }
@@ -279,8 +266,15 @@ namespace Rill.Sph.Core
         void CreateMethod()
         {
             method = PressureSolver.Create(settings.Method, context, settings);
-            if (method.UsesClock(settings) && context.Clock == null)
-                context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
+            EnsureClock();
+        }
+
+        // The clock is made once, when a method first needs it (Muller2003 only with AdaptiveTimeStep); true if it was made now.
+        bool EnsureClock()
+        {
+            if (context.Clock != null || !method.UsesClock(settings)) return false;
+            context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
+            return true;
         }
 
         void CreateSpatialSort()

@@ -31,6 +31,9 @@ namespace Rill.Sph.Core
         /// <summary>Solver iterations of the last substep, for methods that iterate.</summary>
         public virtual SolverIterations LastIterations => default;
 
+        /// <summary>Mean iterations per substep of each solve since this method started, and the solves that stopped at MaxIterations.</summary>
+        public virtual (double density, double divergence, long atLimit) MeanIterations => (0, 0, 0);
+
         public virtual void Dispose() { }
 
         public static PressureSolver Create(PressureMethod method, SubstepContext context, FluidSettings settings) => method switch

@@ -52,11 +52,8 @@ namespace Rill.Sph.Host.Cli
                     FluidScene scene = Resized(sample.Scene, target, ratio);
                     if (method != PressureMethod.Muller2003)
                     {
-                        FluidSettings water = FluidSettings.Water();
-                        water.Method = method;
-                        water.ParticleSpacing = scene.Settings.ParticleSpacing;
-                        water.SmoothingRadius = scene.Settings.SmoothingRadius;
-                        scene.Settings = water;
+                        scene.Settings = FluidSettings.Water(scene.Settings.ParticleSpacing);
+                        scene.Settings.Method = method;
                     }
                     scene.Settings.Sort = sort;
                     var row = Measure(device, scene, steps);

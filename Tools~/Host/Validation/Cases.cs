@@ -24,15 +24,14 @@ namespace Rill.Sph.Host.Validation
         };
 
         /// <summary>Water at this spacing with an incompressible or weakly compressible method: h = 2 spacing, the clock on.</summary>
-        public static FluidSettings Water(PressureMethod method, float spacing, float viscosity) => new FluidSettings
+        public static FluidSettings Water(PressureMethod method, float spacing, float viscosity)
         {
-            Method = method,
-            ParticleSpacing = spacing,
-            SmoothingRadius = 2 * spacing,
-            Viscosity = viscosity,
-            TimeStep = 5e-3f,
-            AdaptiveTimeStep = true,
-        };
+            FluidSettings water = FluidSettings.Water(spacing);
+            water.Method = method;
+            water.Viscosity = viscosity;
+            water.TimeStep = 5e-3f;
+            return water;
+        }
 
         // ---------------------------------------------------------------- hydrostatic tank
 

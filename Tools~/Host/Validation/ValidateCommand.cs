@@ -113,15 +113,15 @@ namespace Rill.Sph.Host.Validation
             new CaseResult($"dam break: front against Martin & Moyce ({d.Particles} p.)",
                 $"max {100 * d.MaxError:0.#}%, mean {100 * d.MeanError:0.#}%", $"max <= {100 * DamBreakFrontLimit}%",
                 d.MaxError <= DamBreakFrontLimit)
-            {
-                Kind = CaseKind.Target,
-                Data =
-                {
-                    ["particles"] = d.Particles, ["maxError"] = d.MaxError, ["meanError"] = d.MeanError, ["wallSeconds"] = d.WallSeconds,
-                    ["simulatedSeconds"] = d.SimulatedSeconds, ["meanDensityError"] = d.MeanDensityError,
-                    ["compared"] = d.Compared.Select(c => new[] { c.T, c.measured, c.simulated }).ToList(),
-                },
-            };
+            { Kind = CaseKind.Target, Data = DamBreakData(d) };
+
+        static Dictionary<string, object> DamBreakData(Cases.DamBreakResult d) => new Dictionary<string, object>
+        {
+            ["particles"] = d.Particles, ["maxError"] = d.MaxError, ["meanError"] = d.MeanError, ["wallSeconds"] = d.WallSeconds,
+            ["simulatedSeconds"] = d.SimulatedSeconds, ["meanDensityError"] = d.MeanDensityError,
+            ["meanCompression"] = d.Final.MeanCompression, ["penetrations"] = d.Final.Penetrations, ["sprayContacts"] = d.Final.SprayContacts,
+            ["compared"] = d.Compared.Select(c => new[] { c.T, c.measured, c.simulated }).ToList(),
+        };
 
         /// <summary>
         /// The incompressible and weakly compressible methods on the tank and the dam break: reported as targets
@@ -141,16 +141,7 @@ namespace Rill.Sph.Host.Validation
             yield return new CaseResult($"{name} dam break: front against Martin & Moyce ({dam.Particles} p.)",
                 $"mean {100 * dam.MeanError:0.#}%, max {100 * dam.MaxError:0.#}%, pen. {dam.Final.Penetrations}, spray {dam.Final.SprayContacts}",
                 "mean <= 5%, max <= 10%, 0 pen.", dam.MeanError <= 0.05 && dam.MaxError <= 0.10 && dam.Final.Penetrations == 0)
-            {
-                Kind = CaseKind.Target,
-                Data =
-                {
-                    ["particles"] = dam.Particles, ["maxError"] = dam.MaxError, ["meanError"] = dam.MeanError, ["wallSeconds"] = dam.WallSeconds,
-                    ["simulatedSeconds"] = dam.SimulatedSeconds, ["meanCompression"] = dam.Final.MeanCompression,
-                    ["penetrations"] = dam.Final.Penetrations, ["sprayContacts"] = dam.Final.SprayContacts,
-                    ["compared"] = dam.Compared.Select(c => new[] { c.T, c.measured, c.simulated }).ToList(),
-                },
-            };
+            { Kind = CaseKind.Target, Data = DamBreakData(dam) };
             yield return new CaseResult($"{name} dam break: no NaN, none outside", $"NaN {dam.Final.NanCount}, outside {dam.Final.OutsideCount}", "0, 0", Runner.Healthy(dam.Final));
         }
 
@@ -176,9 +167,7 @@ namespace Rill.Sph.Host.Validation
                 // The same scene with Dfsph (Water's settings at the scene's spacing), judged as issue 7 asks:
                 // calm (no speed beyond ten times what the scene explains) and no penetration. A target for now.
                 FluidScene incompressible = scene.Clone();
-                FluidSettings water = FluidSettings.Water();
-                water.ParticleSpacing = scene.Settings.ParticleSpacing;
-                water.SmoothingRadius = 2 * scene.Settings.ParticleSpacing;
+                FluidSettings water = FluidSettings.Water(scene.Settings.ParticleSpacing);
                 water.Gravity = scene.Settings.Gravity;
                 incompressible.Settings = water;
                 HardCases.Outcome dfsph = HardCases.Run(device, name, incompressible, duration, speedScale, adaptive: true);

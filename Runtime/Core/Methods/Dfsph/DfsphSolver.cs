@@ -24,6 +24,7 @@ namespace Rill.Sph.Core
         readonly int[] plannedRounds = { 1, 2 };
         readonly uint[] states = new uint[8];
         SolverIterations last;
+        long substeps, densityIterations, divergenceIterations, solvesAtLimit;
 
         public DfsphSolver(SubstepContext context, FluidSettings settings) : base(context)
         {
@@ -50,6 +51,9 @@ namespace Rill.Sph.Core
         public override bool UsesClock(FluidSettings settings) => true;
 
         public override SolverIterations LastIterations => last;
+
+        public override (double density, double divergence, long atLimit) MeanIterations => substeps == 0 ? (0, 0, 0)
+            : ((double)densityIterations / substeps, (double)divergenceIterations / substeps, solvesAtLimit);
 
         public override void ApplySettings(FluidSettings settings) => constants.SetData(new[] { DfsphConstants.Create(settings.Dfsph) });
 
@@ -93,6 +97,11 @@ namespace Rill.Sph.Core
             Dispatch(shader, predictKernel);
             (last.Density, last.DensityError) = Solve(DensitySolve, dfsph);
             Context.Integrator.Advect();
+
+            substeps++;
+            densityIterations += last.Density;
+            divergenceIterations += last.Divergence;
+            if (last.HitLimit) solvesAtLimit++;
         }
 
         (int rounds, float error) Solve(int solve, DfsphSettings dfsph)
