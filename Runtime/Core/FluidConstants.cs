@@ -51,8 +51,8 @@ namespace Rill.Sph.Core
 
         public float KinematicViscosity;
         public float WallOffset;
+        public float WallContactReach;
         public float Padding0;
-        public float Padding1;
 
         public static FluidConstants Create(FluidSettings settings, Box container, CellGrid grid, int particleCount)
         {
@@ -93,6 +93,7 @@ namespace Rill.Sph.Core
                 ParticleVolume = settings.ParticleSpacing * settings.ParticleSpacing * settings.ParticleSpacing,
                 KinematicViscosity = settings.Viscosity / settings.RestDensity,
                 WallOffset = (float)ContainerWalls.WallOffset(settings.ParticleSpacing, settings.SmoothingRadius),
+                WallContactReach = (float)ContainerWalls.ContactReach(settings.ParticleSpacing),
             };
         }
     }

@@ -10,6 +10,7 @@ namespace Rill.Sph.Tests
     {
         const float Spacing = 0.02f, H = 0.04f;
         static readonly double WallOffset = (float)ContainerWalls.WallOffset(Spacing, H);
+        static readonly double ContactReach = (float)ContainerWalls.ContactReach(Spacing);
 
         static FluidScene Scene(Box container)
         {
@@ -57,7 +58,7 @@ namespace Rill.Sph.Tests
             var rate = new double[x.Length];
             for (int i = 0; i < x.Length; i++)
             {
-                var (wallVolume, wallGradient) = ContainerWalls.Sample(x[i], box, H, WallOffset);
+                var (wallVolume, wallGradient) = ContainerWalls.Sample(x[i], box, H, WallOffset, ContactReach);
                 volume[i] = wallVolume;
                 rate[i] = Double3.Dot(v[i], wallGradient);
                 for (int j = 0; j < x.Length; j++)
@@ -79,7 +80,7 @@ namespace Rill.Sph.Tests
             var dv = new Double3[x.Length];
             for (int i = 0; i < x.Length; i++)
             {
-                dv[i] = -k[i] * ContainerWalls.Sample(x[i], box, H, WallOffset).Gradient;
+                dv[i] = -k[i] * ContainerWalls.Sample(x[i], box, H, WallOffset, ContactReach).Gradient;
                 for (int j = 0; j < x.Length; j++)
                 {
                     Double3 xij = x[i] - x[j];

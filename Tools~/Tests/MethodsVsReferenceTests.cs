@@ -22,14 +22,35 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
+        // A lattice whose first layers sit a tenth of the spacing from the floor and two walls, moving into them:
+        // inside the walls' contact layer (ContainerWalls.ContactReach), which the block above never reaches.
+        static FluidScene AgainstTheFaces(PressureMethod method)
+        {
+            FluidScene scene = Block(method);
+            scene.Blocks.Clear();
+            const float s = 0.02f;
+            for (int z = 0; z < 5; z++)
+            for (int y = 0; y < 5; y++)
+            for (int x = 0; x < 5; x++)
+                scene.Particles.Add(new FluidParticle(new Vector3(0.1f + x, 0.1f + y, 0.1f + z) * s, new Vector3(-0.2f, -0.3f, -0.1f)));
+            return scene;
+        }
+
         static ReferenceParticles Reference(FluidScene scene) => scene.Settings.Method == PressureMethod.Dfsph
             ? new DfsphReference(scene) : (ReferenceParticles)new WcsphReference(scene);
 
         [Test]
         public void OneStepMatchesTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method,
-            [Values] NeighbourSort sort)
+            [Values] NeighbourSort sort) => MatchesTheReference(Block(method, sort));
+
+        [Test]
+        public void TheContactLayerMatchesTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method) =>
+            MatchesTheReference(AgainstTheFaces(method));
+
+        static void MatchesTheReference(FluidScene scene)
         {
-            FluidScene scene = Block(method, sort);
+            PressureMethod method = scene.Settings.Method;
+            NeighbourSort sort = scene.Settings.Sort;
             using var solver = new FluidSolver(Gpu.Device, scene);
             ReferenceParticles reference = Reference(scene);
             for (int step = 0; step < 2; step++)

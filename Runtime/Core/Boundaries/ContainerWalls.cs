@@ -44,26 +44,35 @@ namespace Rill.Sph.Core
 
         /// <summary>
         /// Gamma_b and G_b of a particle at x in the box with kernel support h, every wall moved out by offset
-        /// (WallOffset). The walls' half-spaces overlap at edges and corners, so Gamma_b is their union,
-        /// 1 - prod_f (1 - Gamma_f): exact for one wall, where two walls meet (1/4) and in a corner (1/8), and
-        /// what a separable kernel gives everywhere. It stands for sum_b V_b W_ib; G_b, its gradient with
-        /// respect to x, stands for sum_b V_b grad W_ib and points into the walls.
+        /// (WallOffset), plus the contact layer of each face within contactReach of it (ContactVolume; none when 0). The walls'
+        /// half-spaces overlap at edges and corners, so Gamma_b is their union, 1 - prod_f (1 - Gamma_f): exact for
+        /// one wall, where two walls meet (1/4) and in a corner (1/8), and what a separable kernel gives everywhere.
+        /// It stands for sum_b V_b W_ib; G_b, its gradient with respect to x, stands for sum_b V_b grad W_ib and
+        /// points into the walls.
         /// </summary>
-        public static (double VolumeFraction, Double3 Gradient) Sample(Double3 x, Box box, double h, double offset)
+        public static (double VolumeFraction, Double3 Gradient) Sample(Double3 x, Box box, double h, double offset, double contactReach = 0)
         {
-            double outside = 1;
-            Double3 outsideGradient = Double3.Zero;
+            double outside = 1, contact = 0;
+            Double3 outsideGradient = Double3.Zero, contactGradient = Double3.Zero;
             AddWall(x.X - box.Min.X, new Double3(1, 0, 0));
             AddWall(box.Max.X - x.X, new Double3(-1, 0, 0));
             AddWall(x.Y - box.Min.Y, new Double3(0, 1, 0));
             AddWall(box.Max.Y - x.Y, new Double3(0, -1, 0));
             AddWall(x.Z - box.Min.Z, new Double3(0, 0, 1));
             AddWall(box.Max.Z - x.Z, new Double3(0, 0, -1));
-            return (1 - outside, -1 * outsideGradient);
+            return (1 - outside + contact, contactGradient - outsideGradient);
 
             void AddWall(double distance, Double3 inwardNormal)
             {
-                double s = Clamp01((Math.Max(distance, 0) + offset) / h);
+                distance = Math.Max(distance, 0);
+                double u = contactReach > 0 ? 1 - distance / contactReach : 0;
+                if (u > 0)
+                {
+                    contact += ContactVolume * u * u * u;
+                    contactGradient += -3 * ContactVolume * u * u / contactReach * inwardNormal;
+                }
+
+                double s = Clamp01((distance + offset) / h);
                 if (s >= 1) return;
                 double volume = VolumeFraction(s);
                 Double3 volumeGradient = -PlaneIntegral(s) / h * inwardNormal;
@@ -71,6 +80,19 @@ namespace Rill.Sph.Core
                 outside *= 1 - volume;
             }
         }
+
+        /// <summary>
+        /// The contact layer's share at a face, 1/2 (CONTACT_VOLUME of ContainerWalls.hlsl): within contactReach of a
+        /// face a particle's wall share grows by ContactVolume (1 - d / contactReach)^3. The integrals alone make the
+        /// density of a particle by a wall independent of its distance (the wall's share rises as the fluid's falls),
+        /// so nothing in the density constraint would hold the first layer off the face against the fluid's pressure;
+        /// at a real wall the particle's own volume does. Part of Gamma_b, it enters density, factor, compression rate
+        /// and push alike (Documentation~/methods.md, "Boundaries").
+        /// </summary>
+        public const double ContactVolume = 0.5;
+
+        /// <summary>How far from a face the contact layer reaches: a quarter of the spacing, inside the half spacing at which a lattice's first layer sits, so rest density is unchanged.</summary>
+        public static double ContactReach(double spacing) => 0.25 * spacing;
 
         /// <summary>
         /// How far each wall is moved out (m) so that a lattice at rest spacing filling the half-space, its

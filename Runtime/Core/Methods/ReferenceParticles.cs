@@ -17,6 +17,8 @@ namespace Rill.Sph.Core
         protected readonly double H, Mass, Volume, RestDensity;
         /// <summary>ContainerWalls.WallOffset of the spacing and h, rounded to float as the GPU gets it.</summary>
         protected readonly double WallOffset;
+        /// <summary>ContainerWalls.ContactReach of the spacing, rounded to float as the GPU gets it.</summary>
+        protected readonly double WallContactReach;
         protected readonly Double3 Gravity;
 
         public readonly Double3[] Positions;
@@ -35,6 +37,7 @@ namespace Rill.Sph.Core
             H = Settings.SmoothingRadius;
             Kernel = new CubicSpline(H);
             WallOffset = (float)ContainerWalls.WallOffset(Settings.ParticleSpacing, H);
+            WallContactReach = (float)ContainerWalls.ContactReach(Settings.ParticleSpacing);
             RestDensity = Settings.RestDensity;
             Volume = (double)Settings.ParticleSpacing * Settings.ParticleSpacing * Settings.ParticleSpacing;
             Mass = RestDensity * Volume;

@@ -34,14 +34,30 @@ float WallPlane(float s)
     return 1.6 * t * t * t * t * (1 + 4 * s);
 }
 
+// The contact layer's share at a face (ContainerWalls.ContactVolume): within WallContactReach of
+// a face the wall's share grows by CONTACT_VOLUME (1 - d / reach)^3. The integrals alone make a
+// particle's density by a wall independent of its distance to it, so nothing in the density
+// constraint would hold the first layer off the face against the pressure of the fluid behind it.
+#define CONTACT_VOLUME 0.5
+
 // The union of the walls' half-spaces: the share of the kernel outside the fluid is
 // 1 - prod_f (1 - Gamma_f), exact for one wall, at the line where two walls meet (1/4) and at a
 // corner (1/8), and what a separable kernel gives everywhere. A plain sum would count the
 // overlap of two walls twice and push particles out of every edge.
 // outside: 1 - volume so far; outsideGradient: its gradient.
-void AddWall(inout float outside, inout float3 outsideGradient, float distance, float3 inwardNormal)
+// contact, contactGradient: the contact layers so far, added on top of the union.
+void AddWall(inout float outside, inout float3 outsideGradient, inout float contact, inout float3 contactGradient,
+             float distance, float3 inwardNormal)
 {
-    float s = saturate((max(distance, 0.0) + WallOffset) * InvSmoothingRadius);
+    distance = max(distance, 0.0);
+    float u = 1 - distance / WallContactReach;
+    if (u > 0)
+    {
+        contact += CONTACT_VOLUME * u * u * u;
+        contactGradient -= (3 * CONTACT_VOLUME * u * u / WallContactReach) * inwardNormal;
+    }
+
+    float s = saturate((distance + WallOffset) * InvSmoothingRadius);
     if (s >= 1) return;
     float volume = WallVolume(s);
     float3 volumeGradient = -WallPlane(s) * InvSmoothingRadius * inwardNormal;
@@ -54,18 +70,18 @@ void AddWall(inout float outside, inout float3 outsideGradient, float distance, 
 // rest spacing reads rho0 in its first layer.
 BoundarySample SampleContainer(float3 x)
 {
-    float outside = 1;
-    float3 outsideGradient = 0;
-    AddWall(outside, outsideGradient, x.x - BoxMin.x, float3(1, 0, 0));
-    AddWall(outside, outsideGradient, BoxMax.x - x.x, float3(-1, 0, 0));
-    AddWall(outside, outsideGradient, x.y - BoxMin.y, float3(0, 1, 0));
-    AddWall(outside, outsideGradient, BoxMax.y - x.y, float3(0, -1, 0));
-    AddWall(outside, outsideGradient, x.z - BoxMin.z, float3(0, 0, 1));
-    AddWall(outside, outsideGradient, BoxMax.z - x.z, float3(0, 0, -1));
+    float outside = 1, contact = 0;
+    float3 outsideGradient = 0, contactGradient = 0;
+    AddWall(outside, outsideGradient, contact, contactGradient, x.x - BoxMin.x, float3(1, 0, 0));
+    AddWall(outside, outsideGradient, contact, contactGradient, BoxMax.x - x.x, float3(-1, 0, 0));
+    AddWall(outside, outsideGradient, contact, contactGradient, x.y - BoxMin.y, float3(0, 1, 0));
+    AddWall(outside, outsideGradient, contact, contactGradient, BoxMax.y - x.y, float3(0, -1, 0));
+    AddWall(outside, outsideGradient, contact, contactGradient, x.z - BoxMin.z, float3(0, 0, 1));
+    AddWall(outside, outsideGradient, contact, contactGradient, BoxMax.z - x.z, float3(0, 0, -1));
 
     BoundarySample b;
-    b.volume = 1 - outside;
-    b.gradient = -outsideGradient;
+    b.volume = 1 - outside + contact;
+    b.gradient = contactGradient - outsideGradient;
     return b;
 }
 

@@ -92,7 +92,7 @@ namespace Rill.Sph.Core
             rows = FindNeighbours();
             for (int i = 0; i < Count; i++)
             {
-                var (wallVolume, wallGradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset);
+                var (wallVolume, wallGradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset, WallContactReach);
                 wallGradients[i] = wallGradient;
                 volumes[i] = Volume * KernelSum(rows[i]) + wallVolume;
                 Densities[i] = RestDensity * volumes[i];

@@ -25,7 +25,7 @@ namespace Rill.Sph.Core
             var walls = new Double3[Count];
             for (int i = 0; i < Count; i++)
             {
-                var (volume, gradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset);
+                var (volume, gradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset, WallContactReach);
                 walls[i] = gradient;
                 Densities[i] = Mass * KernelSum(rows[i]) + RestDensity * volume;
                 Pressures[i] = TaitPressure(Densities[i]);
