@@ -21,7 +21,7 @@ namespace Rill.Sph
     {
         static readonly FluidSettings Defaults = new FluidSettings();
 
-        [Tooltip("How pressure keeps the fluid incompressible. Muller2003 is the seed's method and the default; Wcsph (Becker & Teschner 2007) and Dfsph (Bender & Koschier 2017) use the cubic spline (set the radius to twice the spacing) and run on the compute shaders only. Documentation~/methods.md.")]
+        [Tooltip("How pressure keeps the fluid incompressible. Muller2003 is the seed's method and the default; Wcsph (Becker & Teschner 2007) and Dfsph (Bender & Koschier 2017) use the cubic spline (set the radius to twice the spacing); Wcsph runs on the compute shaders only, Dfsph on the Burst solver too. Documentation~/methods.md.")]
         public PressureMethod method = Defaults.Method;
 
         [Tooltip("Distance between neighbouring particles at rest (m). Each particle carries rest density × spacing³ of mass. Changing it refills the fluid.")]

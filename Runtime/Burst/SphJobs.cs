@@ -124,7 +124,11 @@ namespace Rill.Sph
         }
     }
 
-    /// <summary>TimeStep.compute's limits of Morris, Fox &amp; Zhu 1997 (sec. 2.4), on one core.</summary>
+    /// <summary>
+    /// TimeStep.compute on one core: dt = min(TimeStep, lambda h / (c + v_max), lambda sqrt(h / a_max), 0.125 h^2 / nu),
+    /// the limits of Morris, Fox &amp; Zhu 1997 (sec. 2.4), c the method's speed of sound (0 for Dfsph: the CFL
+    /// condition on velocity); with AdaptiveStep off, TimeStep. A limit whose denominator is 0 is no limit.
+    /// </summary>
     [BurstCompile(CompileSynchronously = true)]
     struct ChooseTimeStepJob : IJob
     {
@@ -144,15 +148,23 @@ namespace Rill.Sph
                 v2 = max(v2, dot(v, v));
                 a2 = max(a2, dot(a, a));
             }
-            float dt = min(M.TimeStep, M.ViscousTimeLimit);
-            dt = min(dt, M.CourantNumber * M.SmoothingRadius / (M.SoundSpeed + sqrt(v2)));
-            if (a2 > 0)
-                dt = min(dt, M.CourantNumber * sqrt(M.SmoothingRadius / sqrt(a2)));
+            float dt = M.TimeStep;
+            if (M.AdaptiveStep)
+            {
+                dt = min(dt, M.ViscousTimeLimit);
+                if (M.SoundSpeed + v2 > 0)
+                    dt = min(dt, M.CourantNumber * M.SmoothingRadius / (M.SoundSpeed + sqrt(v2)));
+                if (a2 > 0)
+                    dt = min(dt, M.CourantNumber * sqrt(M.SmoothingRadius / sqrt(a2)));
+            }
             TimeStep[0] = dt;
         }
     }
 
-    /// <summary>Integrate.compute: symplectic Euler (eq. 8) and the box collision.</summary>
+    /// <summary>
+    /// Integrate.compute: symplectic Euler with a = f / rho + g (eq. 8), or with Advect only x += dt v, for a
+    /// method whose solve already set v (Dfsph, kernel Advect); then the box clamp as a safety net.
+    /// </summary>
     [BurstCompile(CompileSynchronously = true)]
     struct IntegrateJob : IJobParallelFor
     {
@@ -162,39 +174,80 @@ namespace Rill.Sph
         [ReadOnly] public NativeArray<float> Densities;
         [ReadOnly] public NativeArray<float4> Forces;
         [ReadOnly] public NativeArray<float> TimeStep;
+        [ReadOnly] public NativeArray<float> Kappa;
         [WriteOnly] public NativeArray<float4> Positions;
         [WriteOnly] public NativeArray<float4> Velocities;
         [WriteOnly] public NativeArray<int> Ids;
+        [WriteOnly] public NativeArray<int> Catches;
         public SphMath M;
+        public bool Advect;
 
-        void Collide(ref float x, ref float v, float lo, float hi)
+        // Clamps one coordinate into [lo, hi] and reflects the outward velocity component, keeping the
+        // Restitution share of it. True if it had to.
+        bool Collide(ref float x, ref float v, float lo, float hi)
         {
             if (x < lo)
             {
                 x = lo;
                 if (v < 0) v = -M.Restitution * v;
+                return true;
             }
-            else if (x > hi)
+            if (x > hi)
             {
                 x = hi;
                 if (v > 0) v = -M.Restitution * v;
+                return true;
             }
+            return false;
+        }
+
+        // A boundary that works holds the fluid body by pressure, so each particle of it the clamp catches is a
+        // penetration; spray (below SprayDensity rho0) has no pressure to be held by, and is counted apart.
+        // Positions.w carries Dfsph's pressure K into the next step (0 under Muller2003).
+        void Store(int i, float3 x, float3 v)
+        {
+            bool caught = Collide(ref x.x, ref v.x, M.BoxMin.x, M.BoxMax.x);
+            caught = Collide(ref x.y, ref v.y, M.BoxMin.y, M.BoxMax.y) || caught;
+            caught = Collide(ref x.z, ref v.z, M.BoxMin.z, M.BoxMax.z) || caught;
+            Catches[i] = !caught ? NotCaught : Densities[i] >= SprayDensity * M.RestDensity ? CaughtBody : CaughtSpray;
+
+            Positions[i] = float4(x, Kappa[i]);
+            Velocities[i] = float4(v, 0);
+            Ids[i] = SortedIds[i];
         }
 
         public void Execute(int i)
         {
             float dt = TimeStep[0];
-            float3 a = Forces[i].xyz / Densities[i] + M.Gravity;
-            float3 v = SortedVelocities[i].xyz + a * dt;
-            float3 x = SortedPositions[i].xyz + v * dt;
+            float3 v = SortedVelocities[i].xyz;
+            if (!Advect)
+            {
+                float3 a = Forces[i].xyz / Densities[i] + M.Gravity;
+                v += a * dt;
+            }
+            Store(i, SortedPositions[i].xyz + v * dt, v);
+        }
 
-            Collide(ref x.x, ref v.x, M.BoxMin.x, M.BoxMax.x);
-            Collide(ref x.y, ref v.y, M.BoxMin.y, M.BoxMax.y);
-            Collide(ref x.z, ref v.z, M.BoxMin.z, M.BoxMax.z);
+        /// <summary>SPRAY_DENSITY of Integrate.compute: below this share of rho0 a particle has too few neighbours for pressure to act on it.</summary>
+        public const float SprayDensity = 0.9f;
 
-            Positions[i] = float4(x, 0);
-            Velocities[i] = float4(v, 0);
-            Ids[i] = SortedIds[i];
+        public const int NotCaught = 0, CaughtBody = 1, CaughtSpray = 2;
+    }
+
+    /// <summary>The InterlockedAdd of Integrate.compute's Store, on one core: [0] penetrations, [1] spray contacts, since the start.</summary>
+    [BurstCompile(CompileSynchronously = true)]
+    struct CountCatchesJob : IJob
+    {
+        [ReadOnly] public NativeArray<int> Catches;
+        public NativeArray<long> Penetrations;
+
+        public void Execute()
+        {
+            for (int i = 0; i < Catches.Length; i++)
+            {
+                if (Catches[i] == IntegrateJob.CaughtBody) Penetrations[0]++;
+                else if (Catches[i] == IntegrateJob.CaughtSpray) Penetrations[1]++;
+            }
         }
     }
 }

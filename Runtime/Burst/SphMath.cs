@@ -6,8 +6,9 @@ using static Unity.Mathematics.math;
 namespace Rill.Sph
 {
     /// <summary>
-    /// Shaders/SmoothingKernels.hlsl, CellGrid.hlsl and NeighbourRows.hlsl for the Burst solver,
-    /// function for function, with the cbuffer's fields copied in once per substep.
+    /// Shaders/Common (SmoothingKernels, CubicSpline, CellGrid, NeighbourRows), Boundaries/ContainerWalls.hlsl
+    /// and Forces/Viscosity.hlsl for the Burst solver, function for function, with the cbuffer's fields
+    /// copied in once per substep.
     /// </summary>
     public struct SphMath
     {
@@ -18,6 +19,9 @@ namespace Rill.Sph
         public float Stiffness, Viscosity, Restitution, MinDistance;
         public float Poly6Scale, SpikyGradientScale, ViscosityLaplacianScale;
         public float CourantNumber, SoundSpeed, ViscousTimeLimit, TimeStep;
+        public bool AdaptiveStep;
+        public float SplineScale, SplineGradientScale, InvSmoothingRadius, ParticleVolume;
+        public float KinematicViscosity, WallOffset;
 
         public static SphMath From(FluidConstants c) => new SphMath
         {
@@ -42,6 +46,13 @@ namespace Rill.Sph
             SoundSpeed = c.SoundSpeed,
             ViscousTimeLimit = c.ViscousTimeLimit,
             TimeStep = c.TimeStep,
+            AdaptiveStep = c.AdaptiveStep != 0,
+            SplineScale = c.SplineScale,
+            SplineGradientScale = c.SplineGradientScale,
+            InvSmoothingRadius = c.InvSmoothingRadius,
+            ParticleVolume = c.ParticleVolume,
+            KinematicViscosity = c.KinematicViscosity,
+            WallOffset = c.WallOffset,
         };
 
         public int CellCount => GridSize.x * GridSize.y * GridSize.z;
@@ -65,6 +76,82 @@ namespace Rill.Sph
 
         // Eq. 12.
         public float Pressure(float density) => Stiffness * (density - RestDensity);
+
+        // The cubic spline of Monaghan 1992 with support h (CubicSpline.hlsl).
+        public float SplineKernel(float r)
+        {
+            float q = r * InvSmoothingRadius;
+            if (q <= 0.5f)
+                return SplineScale * (6 * q * q * (q - 1) + 1);
+            float t = max(1 - q, 0f);
+            return 2 * SplineScale * t * t * t;
+        }
+
+        // grad_i W(d), d = x_i - x_j; the inner piece needs no division by r, so coincident particles get 0, not NaN.
+        public float3 SplineGradient(float3 d, float r)
+        {
+            float q = r * InvSmoothingRadius;
+            if (q <= 0.5f)
+                return SplineGradientScale * InvSmoothingRadius * InvSmoothingRadius * (3 * q - 2) * d;
+            float t = max(1 - q, 0f);
+            return -SplineGradientScale * InvSmoothingRadius * t * t / r * d;
+        }
+
+        // Morris, Fox & Zhu 1997, eq. 8 with a constant mu (Viscosity.hlsl): one neighbour's share of the viscous acceleration.
+        public float3 ViscousAcceleration(float3 xij, float3 vij, float r2, float3 gradient, float densityI, float densityJ)
+        {
+            float mu = KinematicViscosity * RestDensity;
+            return ParticleMass * 2 * mu / (densityI * densityJ) * dot(xij, gradient) / (r2 + 0.01f * SmoothingRadius2) * vij;
+        }
+
+        // Gamma(s), s = d / h: the kernel's integral over the half-space at distance d (ContainerWalls.hlsl, methods.md "Boundaries").
+        static float WallVolume(float s)
+        {
+            if (s <= 0.5f)
+                return 0.5f + s * (-1.4f + s * s * (8f / 3f + s * s * (-4.8f + 3.2f * s)));
+            float t = 1 - s;
+            return 8f / 15f * t * t * t * t * t * (1 + 2 * s);
+        }
+
+        // A(s): the kernel's integral over the plane at distance d, times h; dGamma/dd = -A / h.
+        static float WallPlane(float s)
+        {
+            if (s <= 0.5f)
+                return 1.4f + s * s * (-8 + s * s * (24 - 19.2f * s));
+            float t = 1 - s;
+            return 1.6f * t * t * t * t * (1 + 4 * s);
+        }
+
+        // The union of the walls' half-spaces, 1 - prod_f (1 - Gamma_f): a plain sum would count the
+        // overlap at edges and corners twice. outside: 1 - volume so far; outsideGradient: its gradient.
+        void AddWall(ref float outside, ref float3 outsideGradient, float distance, float3 inwardNormal)
+        {
+            float s = min(max((max(distance, 0f) + WallOffset) * InvSmoothingRadius, 0f), 1f);
+            if (s >= 1) return;
+            float volume = WallVolume(s);
+            float3 volumeGradient = -WallPlane(s) * InvSmoothingRadius * inwardNormal;
+            outsideGradient = outsideGradient * (1 - volume) - outside * volumeGradient;
+            outside *= 1 - volume;
+        }
+
+        // The six faces as half-spaces of fluid at rest, each WallOffset behind its face, where a lattice
+        // at rest spacing reads rho0 in its first layer; a particle past a plane counts as on it.
+        public BoundarySample SampleContainer(float3 x)
+        {
+            float outside = 1;
+            float3 outsideGradient = 0;
+            AddWall(ref outside, ref outsideGradient, x.x - BoxMin.x, float3(1, 0, 0));
+            AddWall(ref outside, ref outsideGradient, BoxMax.x - x.x, float3(-1, 0, 0));
+            AddWall(ref outside, ref outsideGradient, x.y - BoxMin.y, float3(0, 1, 0));
+            AddWall(ref outside, ref outsideGradient, BoxMax.y - x.y, float3(0, -1, 0));
+            AddWall(ref outside, ref outsideGradient, x.z - BoxMin.z, float3(0, 0, 1));
+            AddWall(ref outside, ref outsideGradient, BoxMax.z - x.z, float3(0, 0, -1));
+
+            BoundarySample b;
+            b.Volume = 1 - outside;
+            b.Gradient = -1 * outsideGradient;
+            return b;
+        }
 
         public int3 CellOf(float3 position)
         {
@@ -96,5 +183,15 @@ namespace Rill.Sph
             int final = clamp((int)floor((x.x + reach - BoxMin.x) / CellWidth), 0, last);
             return int2(cellStarts[CellKey(int3(first, y, z))], cellStarts[CellKey(int3(final, y, z)) + 1]);
         }
+    }
+
+    /// <summary>
+    /// What the walls add to one particle's sums (BoundarySample of ContainerWalls.hlsl): Volume = sum_b V_b W_ib,
+    /// the share of the kernel inside the walls, and Gradient = sum_b V_b grad W_ib, pointing into the walls.
+    /// </summary>
+    public struct BoundarySample
+    {
+        public float3 Gradient;
+        public float Volume;
     }
 }

@@ -1,5 +1,8 @@
+using System;
+using System.Linq;
 using NUnit.Framework;
 using Rill.Sph.Core;
+using Vector3 = System.Numerics.Vector3;
 
 namespace Rill.Sph.Tests
 {
@@ -47,6 +50,117 @@ namespace Rill.Sph.Tests
             FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
             Assert.That(d.NanCount, Is.Zero);
             Assert.That(d.OutsideCount, Is.Zero);
+        }
+
+        // MethodsVsReferenceTests' block: against the floor and two walls, moving, so that every wall term, the
+        // free surface and viscosity take part.
+        static FluidScene DfsphBlock()
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.16f, 0.2f, 0.12f)), Jitter = 0.1f, Seed = 5, Settings = FluidSettings.Water() };
+            scene.Settings.ParticleSpacing = 0.02f;
+            scene.Settings.SmoothingRadius = 0.04f;
+            scene.Settings.Viscosity = 0.5f;
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.12f, 0.12f, 0.12f)), new Vector3(0.3f, 0, 0)));
+            return scene;
+        }
+
+        [Test]
+        public void DfsphMatchesTheReferenceOverTwoSteps()
+        {
+            FluidScene scene = DfsphBlock();
+            using var solver = new BurstFluidSolver(scene);
+            var reference = new DfsphReference(scene);
+            for (int step = 0; step < 2; step++)
+            {
+                solver.Step();
+                reference.Step();
+                SolverIterations it = solver.LastIterations;
+                Assert.That(it.Density, Is.EqualTo(reference.DensityIterations), $"density iterations, step {step}");
+                Assert.That(it.Divergence, Is.EqualTo(reference.DivergenceIterations), $"divergence iterations, step {step}");
+            }
+            ParticleState state = solver.ReadState();
+
+            double maxSpeed = reference.Velocities.Max(v => v.Length), maxPressure = reference.Pressures.Max();
+            double worstDensity = 0, worstVelocity = 0, worstPressure = 0;
+            for (int i = 0; i < reference.Count; i++)
+            {
+                worstDensity = Math.Max(worstDensity, Math.Abs(state.Densities[i] - reference.Densities[i]) / reference.Densities[i]);
+                worstVelocity = Math.Max(worstVelocity, (new Double3(state.Velocities[i]) - reference.Velocities[i]).Length / maxSpeed);
+                worstPressure = Math.Max(worstPressure, Math.Abs(state.Pressures[i] - reference.Pressures[i]) / maxPressure);
+            }
+            TestContext.Progress.WriteLine($"Burst Dfsph, {reference.Count} particles, 2 steps ({solver.LastIterations.Density} density, {solver.LastIterations.Divergence} divergence iterations): " +
+                $"density {worstDensity:E2}, velocity {worstVelocity:E2}, pressure {worstPressure:E2} (relative)");
+            Assert.That(maxPressure, Is.GreaterThan(0), "the block is under pressure");
+            Assert.That(worstDensity, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(worstVelocity, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-4));
+            Assert.That(state.Penetrations + state.SprayContacts, Is.EqualTo(reference.Penetrations), "clamp catches");
+        }
+
+        [Test]
+        public void ADfsphBlockFallsAndLandsWithNoNaNAndWithinTheDensityTolerance()
+        {
+            // 512 particles dropped 4 cm into the settling box: 60 clocked steps take them onto the floor and into the walls.
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings = FluidSettings.Water();
+            scene.Blocks[0] = new FluidBlock(new Box(new Vector3(0.02f, 0.04f, 0.02f), new Vector3(0.18f, 0.2f, 0.18f)));
+            using var solver = new BurstFluidSolver(scene);
+            double compressionSum = 0, fastest = 0;
+            long densityIterations = 0;
+            const int steps = 60;
+            for (int step = 0; step < steps; step++)
+            {
+                solver.Step();
+                SolverIterations it = solver.LastIterations;
+                Assert.That(it.HitLimit, Is.False, $"a solve stopped at MaxIterations in step {step}");
+                densityIterations += it.Density;
+                FluidDiagnostics now = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
+                Assert.That(now.NanCount, Is.Zero, $"NaN in step {step}");
+                compressionSum += now.MeanCompression;
+                fastest = Math.Max(fastest, now.MaxSpeed);
+            }
+            FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
+            TestContext.Progress.WriteLine($"Burst Dfsph, {d.Particles} particles, {steps} steps to t = {solver.SimulatedTime:0.000} s: mean compression {compressionSum / steps:P3} " +
+                $"(last step {d.MeanCompression:P3}, max {d.MaxCompression:P2}), fastest {fastest:0.00} m/s, {(double)densityIterations / steps:0.0} density iterations per step, " +
+                $"{d.Penetrations} penetrations, {d.SprayContacts} spray contacts");
+            Assert.That(solver.SimulatedTime, Is.GreaterThan(0.1), "the clock took steps long enough for the block to land");
+            Assert.That(compressionSum / steps, Is.LessThanOrEqualTo(scene.Settings.Dfsph.MaxDensityError), "mean compression over the steps");
+            // A run-away leaves this far behind (issue 7 saw 1,000 m/s in a 0.3 m box). The landing itself reaches about
+            // 2.9 m/s, more than the 4 cm drop explains, on the GPU as well: the walls' open problem of methods.md.
+            double fromTheLid = Math.Sqrt(2 * 9.81 * scene.Container.Size.Y);
+            Assert.That(fastest, Is.LessThan(2 * fromTheLid), "twice the speed of a fall from the lid");
+        }
+
+        [Test]
+        public void InviscidDfsphAfterMuller2003KeepsNoneOfItsForces()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            using var solver = new BurstFluidSolver(scene);
+            solver.Step(5);
+            FluidSettings water = FluidSettings.Water();
+            water.Viscosity = 0;
+            solver.ApplySettings(water);
+            solver.Step();
+            ParticleState state = solver.ReadState();
+            Assert.That(state.Forces.Max(f => f.Length()), Is.Zero, "Dfsph without viscosity has no force pass");
+            Assert.That(state.Pressures.Max(), Is.GreaterThan(0), "and holds the fluid by pressure");
+        }
+
+        [Test]
+        public void WcsphIsRefusedNamingTheMethodAndTheBackendThatRunsIt()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings = FluidSettings.Water();
+            scene.Settings.Method = PressureMethod.Wcsph;
+            var e = Assert.Throws<FluidSettingsException>(() => new BurstFluidSolver(scene).Dispose());
+            Assert.That(e.Message, Does.Contain("Method = Wcsph").And.Contain("Compute Shaders"));
+
+            scene.Settings.Method = PressureMethod.Dfsph;
+            using var solver = new BurstFluidSolver(scene);
+            FluidSettings wcsph = scene.Settings.Clone();
+            wcsph.Method = PressureMethod.Wcsph;
+            Assert.Throws<FluidSettingsException>(() => solver.ApplySettings(wcsph));
+            Assert.That(solver.Settings.Method, Is.EqualTo(PressureMethod.Dfsph), "the last valid settings keep running");
         }
     }
 }

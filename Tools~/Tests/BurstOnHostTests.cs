@@ -1,6 +1,10 @@
 using System;
+using System.Globalization;
+using System.IO;
+using System.Text.RegularExpressions;
 using NUnit.Framework;
 using Rill.Sph.Core;
+using Vector3 = System.Numerics.Vector3;
 
 namespace Rill.Sph.Tests.Host
 {
@@ -47,6 +51,58 @@ namespace Rill.Sph.Tests.Host
             burst.Dispose();
             Assert.That(burst.Positions.IsCreated, Is.False);
             Assert.Throws<ObjectDisposedException>(() => _ = positions[0], "a copy taken before Dispose");
+        }
+
+        [Test]
+        public void DfsphTakesTheVulkanSolversStepsAndIterations()
+        {
+            // BurstSolverTests' falling block: free fall, landing (wall terms, penetrations) and, from step 34, a CFL-limited dt.
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings = FluidSettings.Water();
+            scene.Blocks[0] = new FluidBlock(new Box(new Vector3(0.02f, 0.04f, 0.02f), new Vector3(0.18f, 0.2f, 0.18f)));
+            using var burst = new BurstFluidSolver(scene);
+            using var gpu = new FluidSolver(Gpu.Device, scene);
+            const int steps = 40;
+            for (int step = 0; step < steps; step++)
+            {
+                burst.Step();
+                gpu.Step();
+                Assert.That(burst.LastIterations.Density, Is.EqualTo(gpu.LastIterations.Density), $"density iterations, step {step}");
+                Assert.That(burst.LastIterations.Divergence, Is.EqualTo(gpu.LastIterations.Divergence), $"divergence iterations, step {step}");
+            }
+            ParticleState b = burst.ReadState(), g = gpu.ReadState();
+            double gap = 0, worstPressure = 0, maxPressure = 0;
+            for (int i = 0; i < b.Count; i++)
+            {
+                gap = Math.Max(gap, (new Double3(b.Positions[i]) - new Double3(g.Positions[i])).Length);
+                worstPressure = Math.Max(worstPressure, Math.Abs(b.Pressures[i] - g.Pressures[i]));
+                maxPressure = Math.Max(maxPressure, g.Pressures[i]);
+            }
+            double h = scene.Settings.SmoothingRadius;
+            TestContext.Progress.WriteLine($"Dfsph, {b.Count} particles, {steps} steps: Burst {burst.SimulatedTime:0.000000} s, Vulkan {gpu.SimulatedTime:0.000000} s; " +
+                $"positions within {gap / h:E2} h, pressures within {worstPressure / maxPressure:E2} of the largest; " +
+                $"penetrations {b.Penetrations}/{g.Penetrations}, spray contacts {b.SprayContacts}/{g.SprayContacts}");
+            Assert.That(gpu.SimulatedTime, Is.LessThan(steps * scene.Settings.TimeStep * 0.999), "the CFL condition should have shortened some steps");
+            Assert.That(burst.SimulatedTime, Is.EqualTo(gpu.SimulatedTime).Within(1e-5 * gpu.SimulatedTime));
+            Assert.That(gap, Is.LessThanOrEqualTo(1e-3 * h));
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-3 * maxPressure));
+            Assert.That(g.Penetrations, Is.GreaterThan(0), "the landing should reach the clamp");
+            Assert.That(b.Penetrations, Is.EqualTo(g.Penetrations).Within(0.02 * g.Penetrations + 1));
+            Assert.That(b.SprayContacts, Is.EqualTo(g.SprayContacts).Within(0.02 * g.SprayContacts + 1));
+        }
+
+        // The constants the jobs keep apart from the cbuffers must be the shaders' #defines.
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "RELAXATION", DfsphDefines.Relaxation)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "MAX_STEP_DECOMPRESSION", DfsphDefines.MaxStepDecompression)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DIVERGENCE_SOLVE", DfsphDefines.DivergenceSolve)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DENSITY_SOLVE", DfsphDefines.DensitySolve)]
+        [TestCase("Runtime/Shaders/Time/Integrate.compute", "SPRAY_DENSITY", IntegrateJob.SprayDensity)]
+        public void TheJobsConstantsAreTheShadersDefines(string shader, string define, float value)
+        {
+            string source = File.ReadAllText(Path.Combine(PackageRoot.Path, shader));
+            Match m = Regex.Match(source, $@"^#define\s+{define}\s+([-+0-9.eE]+)\s*$", RegexOptions.Multiline);
+            Assert.That(m.Success, $"{shader} defines {define} as a number");
+            Assert.That(value, Is.EqualTo(float.Parse(m.Groups[1].Value, CultureInfo.InvariantCulture)), $"{define} of {shader}");
         }
     }
 }
