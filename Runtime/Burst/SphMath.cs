@@ -21,7 +21,7 @@ namespace Rill.Sph
         public float CourantNumber, SoundSpeed, ViscousTimeLimit, TimeStep;
         public bool AdaptiveStep;
         public float SplineScale, SplineGradientScale, InvSmoothingRadius, ParticleVolume;
-        public float KinematicViscosity, WallOffset;
+        public float KinematicViscosity, WallOffset, WallContactReach;
 
         public static SphMath From(FluidConstants c) => new SphMath
         {
@@ -53,6 +53,7 @@ namespace Rill.Sph
             ParticleVolume = c.ParticleVolume,
             KinematicViscosity = c.KinematicViscosity,
             WallOffset = c.WallOffset,
+            WallContactReach = c.WallContactReach,
         };
 
         public int CellCount => GridSize.x * GridSize.y * GridSize.z;
@@ -122,11 +123,26 @@ namespace Rill.Sph
             return 1.6f * t * t * t * t * (1 + 4 * s);
         }
 
+        // The contact layer's share at a face (CONTACT_VOLUME of ContainerWalls.hlsl): within WallContactReach
+        // of a face the wall's share grows by ContactVolume (1 - d / reach)^3, so the density constraint holds
+        // the first layer off the face (methods.md, "Boundaries").
+        public const float ContactVolume = 0.5f;
+
         // The union of the walls' half-spaces, 1 - prod_f (1 - Gamma_f): a plain sum would count the
-        // overlap at edges and corners twice. outside: 1 - volume so far; outsideGradient: its gradient.
-        void AddWall(ref float outside, ref float3 outsideGradient, float distance, float3 inwardNormal)
+        // overlap at edges and corners twice. outside: 1 - volume so far; outsideGradient: its gradient;
+        // contact, contactGradient: the contact layers so far, added on top of the union.
+        void AddWall(ref float outside, ref float3 outsideGradient, ref float contact, ref float3 contactGradient,
+                     float distance, float3 inwardNormal)
         {
-            float s = min(max((max(distance, 0f) + WallOffset) * InvSmoothingRadius, 0f), 1f);
+            distance = max(distance, 0f);
+            float u = 1 - distance / WallContactReach;
+            if (u > 0)
+            {
+                contact += ContactVolume * u * u * u;
+                contactGradient -= 3 * ContactVolume * u * u / WallContactReach * inwardNormal;
+            }
+
+            float s = min((distance + WallOffset) * InvSmoothingRadius, 1f);
             if (s >= 1) return;
             float volume = WallVolume(s);
             float3 volumeGradient = -WallPlane(s) * InvSmoothingRadius * inwardNormal;
@@ -138,18 +154,18 @@ namespace Rill.Sph
         // at rest spacing reads rho0 in its first layer; a particle past a plane counts as on it.
         public BoundarySample SampleContainer(float3 x)
         {
-            float outside = 1;
-            float3 outsideGradient = 0;
-            AddWall(ref outside, ref outsideGradient, x.x - BoxMin.x, float3(1, 0, 0));
-            AddWall(ref outside, ref outsideGradient, BoxMax.x - x.x, float3(-1, 0, 0));
-            AddWall(ref outside, ref outsideGradient, x.y - BoxMin.y, float3(0, 1, 0));
-            AddWall(ref outside, ref outsideGradient, BoxMax.y - x.y, float3(0, -1, 0));
-            AddWall(ref outside, ref outsideGradient, x.z - BoxMin.z, float3(0, 0, 1));
-            AddWall(ref outside, ref outsideGradient, BoxMax.z - x.z, float3(0, 0, -1));
+            float outside = 1, contact = 0;
+            float3 outsideGradient = 0, contactGradient = 0;
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, x.x - BoxMin.x, float3(1, 0, 0));
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, BoxMax.x - x.x, float3(-1, 0, 0));
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, x.y - BoxMin.y, float3(0, 1, 0));
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, BoxMax.y - x.y, float3(0, -1, 0));
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, x.z - BoxMin.z, float3(0, 0, 1));
+            AddWall(ref outside, ref outsideGradient, ref contact, ref contactGradient, BoxMax.z - x.z, float3(0, 0, -1));
 
             BoundarySample b;
-            b.Volume = 1 - outside;
-            b.Gradient = -1 * outsideGradient;
+            b.Volume = 1 - outside + contact;
+            b.Gradient = contactGradient - outsideGradient;
             return b;
         }
 

@@ -290,9 +290,23 @@ namespace Rill.Sph.Tests
         }
 
         [Test]
-        [Ignore("Known limit, issue 7: with the walls as kernel integrals a block resting on the floor keeps moving " +
-                "(max speed 0.5 m/s after 8 steps) and its mean compression at the start of a step reaches 0.2 %, " +
-                "four times MaxDensityError, although every solve converges (Documentation~/methods.md, \"Open problems\").")]
+        public void TheContactLayerHoldsABlockOffTheFaces()
+        {
+            // The block on the floor for 0.4 s: without the walls' contact layer the first layer is pressed onto the
+            // faces and the clamp catches 492 particles in these 100 steps (Documentation~/methods.md, "Boundaries").
+            FluidScene scene = Scene(new Box(Vector3.Zero, new Vector3(6 * Spacing, 12 * Spacing, 6 * Spacing)));
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(6 * Spacing))));
+            var reference = new DfsphReference(scene);
+            reference.Step(100);
+            Assert.That(reference.Penetrations, Is.Zero);
+            Assert.That(reference.Velocities.Max(v => v.Length), Is.LessThan(1.0), "no run-away");
+        }
+
+        [Test]
+        [Ignore("Known limit, issue 7: a block resting on the floor does not come to rest. Its pressure cycles between 0 and " +
+                "ten times hydrostatic every 50 ms or so (the block bounces on the floor), whatever the tolerance (to 5e-6), the warm " +
+                "start (0, 0.5, 1), the divergence solve (on, off), the step (1 to 4 ms) or the viscosity (up to 50 Pa s) " +
+                "(Documentation~/methods.md, \"Open problems\").")]
         public void ABlockOnTheFloorStaysAtRestDensity()
         {
             FluidScene scene = Scene(new Box(Vector3.Zero, new Vector3(6 * Spacing, 12 * Spacing, 6 * Spacing)));

@@ -80,5 +80,20 @@ namespace Rill.Sph.Tests.Host
             Assert.That(worstVelocity, Is.LessThanOrEqualTo(1e-5));
             Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-4));
         }
+
+        [Test]
+        public void InviscidDfsphAfterMuller2003KeepsNoneOfItsForces()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            solver.Step(5);
+            FluidSettings water = FluidSettings.Water();
+            water.Viscosity = 0;
+            solver.ApplySettings(water);
+            solver.Step();
+            ParticleState state = solver.ReadState();
+            Assert.That(state.Forces.Max(f => f.Length()), Is.Zero, "Dfsph without viscosity has no force pass");
+            Assert.That(state.Pressures.Max(), Is.GreaterThan(0), "and holds the fluid by pressure");
+        }
     }
 }

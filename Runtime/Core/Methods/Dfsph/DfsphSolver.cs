@@ -1,4 +1,5 @@
 using System;
+using System.Numerics;
 using System.Runtime.InteropServices;
 
 namespace Rill.Sph.Core
@@ -55,7 +56,14 @@ namespace Rill.Sph.Core
         public override (double density, double divergence, long atLimit) MeanIterations => substeps == 0 ? (0, 0, 0)
             : ((double)densityIterations / substeps, (double)divergenceIterations / substeps, solvesAtLimit);
 
-        public override void ApplySettings(FluidSettings settings) => constants.SetData(new[] { DfsphConstants.Create(settings.Dfsph) });
+        public override void ApplySettings(FluidSettings settings)
+        {
+            constants.SetData(new[] { DfsphConstants.Create(settings.Dfsph) });
+            // Without viscosity the viscosity pass is skipped, so what another method or an earlier viscosity
+            // left in Forces would keep acting through PredictVelocity: clear it once.
+            if (settings.Viscosity <= 0)
+                Context.Forces.SetData(new Vector4[Context.ParticleCount]);
+        }
 
         public override void Bind()
         {
