@@ -79,21 +79,8 @@ namespace Rill.Sph.Tests
                 Assert.That(it.Divergence, Is.EqualTo(reference.DivergenceIterations), $"divergence iterations, step {step}");
             }
             ParticleState state = solver.ReadState();
-
-            double maxSpeed = reference.Velocities.Max(v => v.Length), maxPressure = reference.Pressures.Max();
-            double worstDensity = 0, worstVelocity = 0, worstPressure = 0;
-            for (int i = 0; i < reference.Count; i++)
-            {
-                worstDensity = Math.Max(worstDensity, Math.Abs(state.Densities[i] - reference.Densities[i]) / reference.Densities[i]);
-                worstVelocity = Math.Max(worstVelocity, (new Double3(state.Velocities[i]) - reference.Velocities[i]).Length / maxSpeed);
-                worstPressure = Math.Max(worstPressure, Math.Abs(state.Pressures[i] - reference.Pressures[i]) / maxPressure);
-            }
-            TestContext.Progress.WriteLine($"Burst Dfsph, {reference.Count} particles, 2 steps ({solver.LastIterations.Density} density, {solver.LastIterations.Divergence} divergence iterations): " +
-                $"density {worstDensity:E2}, velocity {worstVelocity:E2}, pressure {worstPressure:E2} (relative)");
-            Assert.That(maxPressure, Is.GreaterThan(0), "the block is under pressure");
-            Assert.That(worstDensity, Is.LessThanOrEqualTo(1e-5));
-            Assert.That(worstVelocity, Is.LessThanOrEqualTo(1e-5));
-            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-4));
+            TestScenes.AssertMatchesTheReference(state, reference,
+                $"Burst Dfsph, {reference.Count} particles, 2 steps ({solver.LastIterations.Density} density, {solver.LastIterations.Divergence} divergence iterations)");
             Assert.That(state.Penetrations + state.SprayContacts, Is.EqualTo(reference.Penetrations), "clamp catches");
         }
 

@@ -42,6 +42,28 @@ namespace Rill.Sph.Tests
             }
         }
 
+        /// <summary>
+        /// The cubic-spline methods against their double references: density, velocity and pressure each within
+        /// the given share (per particle, of the largest speed, of the largest pressure); prints the worst of each.
+        /// </summary>
+        public static void AssertMatchesTheReference(ParticleState state, ReferenceParticles reference, string label,
+            double densityTolerance = 1e-5, double velocityTolerance = 1e-5, double pressureTolerance = 1e-4)
+        {
+            double maxSpeed = reference.Velocities.Max(v => v.Length), maxPressure = reference.Pressures.Max();
+            double worstDensity = 0, worstVelocity = 0, worstPressure = 0;
+            for (int i = 0; i < reference.Count; i++)
+            {
+                worstDensity = System.Math.Max(worstDensity, System.Math.Abs(state.Densities[i] - reference.Densities[i]) / reference.Densities[i]);
+                worstVelocity = System.Math.Max(worstVelocity, (new Double3(state.Velocities[i]) - reference.Velocities[i]).Length / maxSpeed);
+                worstPressure = System.Math.Max(worstPressure, System.Math.Abs(state.Pressures[i] - reference.Pressures[i]) / maxPressure);
+            }
+            TestContext.Progress.WriteLine($"{label}: density {worstDensity:E2}, velocity {worstVelocity:E2}, pressure {worstPressure:E2} (relative)");
+            Assert.That(maxPressure, Is.GreaterThan(0), "the block is under pressure");
+            Assert.That(worstDensity, Is.LessThanOrEqualTo(densityTolerance));
+            Assert.That(worstVelocity, Is.LessThanOrEqualTo(velocityTolerance));
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(pressureTolerance));
+        }
+
         public static void AssertPositionsMatch(ParticleState state, ReferenceSolver reference, double tolerance)
         {
             for (int i = 0; i < reference.Count; i++)

@@ -64,21 +64,7 @@ namespace Rill.Sph.Tests.Host
                     Assert.That(it.Divergence, Is.EqualTo(dfsph.DivergenceIterations), $"divergence iterations, step {step}");
                 }
             }
-            ParticleState gpu = solver.ReadState();
-
-            double maxSpeed = reference.Velocities.Max(v => v.Length), maxPressure = reference.Pressures.Max();
-            double worstDensity = 0, worstVelocity = 0, worstPressure = 0;
-            for (int i = 0; i < reference.Count; i++)
-            {
-                worstDensity = Math.Max(worstDensity, Math.Abs(gpu.Densities[i] - reference.Densities[i]) / reference.Densities[i]);
-                worstVelocity = Math.Max(worstVelocity, (new Double3(gpu.Velocities[i]) - reference.Velocities[i]).Length / maxSpeed);
-                worstPressure = Math.Max(worstPressure, Math.Abs(gpu.Pressures[i] - reference.Pressures[i]) / maxPressure);
-            }
-            TestContext.Progress.WriteLine($"{method} {sort}: density {worstDensity:E2}, velocity {worstVelocity:E2}, pressure {worstPressure:E2} (relative)");
-            Assert.That(maxPressure, Is.GreaterThan(0), "the block is under pressure");
-            Assert.That(worstDensity, Is.LessThanOrEqualTo(1e-5));
-            Assert.That(worstVelocity, Is.LessThanOrEqualTo(1e-5));
-            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-4));
+            TestScenes.AssertMatchesTheReference(solver.ReadState(), reference, $"{method} {sort}");
         }
 
         [Test]
