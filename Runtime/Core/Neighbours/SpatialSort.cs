@@ -6,7 +6,7 @@ namespace Rill.Sph.Core
     /// <summary>How the particles are put into cell order each substep.</summary>
     public enum NeighbourSort
     {
-        /// <summary>Count, prefix-sum, scatter: five dispatches at any particle count.</summary>
+        /// <summary>Stable counting sort (count, prefix-sum, scatter by rank): six dispatches at any particle count (two more per factor of 1024 cells past a million); ties keep the unsorted order.</summary>
         Counting,
         /// <summary>Bitonic sort of (key, index) pairs: log2(n) (log2(n) + 1) / 2 passes, deterministic order.</summary>
         Bitonic,
@@ -79,59 +79,109 @@ namespace Rill.Sph.Core
         public IComputeBuffer Constants;
     }
 
-    /// <summary>Shaders/CountingSort.compute.</summary>
+    /// <summary>
+    /// Shaders/CountingSort.compute: a stable counting sort, so the order within a cell is the order of
+    /// the unsorted arrays (the last substep's sorted order) and every run of a scene is the same.
+    /// </summary>
     public sealed class CountingSpatialSort : SpatialSort
     {
-        /// <summary>CELLS_PER_BLOCK of the shader: cells one thread of the prefix sum covers.</summary>
-        public const int CellsPerScanBlock = 128;
+        /// <summary>CELLS_PER_RUN of the shader: consecutive cells one thread counts and writes the starts of.</summary>
+        public const int CellsPerRun = 32;
+
+        /// <summary>SCAN_ITEMS of Shaders/Neighbours/BlockScan.hlsl: entries one group of the prefix sum covers.</summary>
+        public const int ItemsPerScanBlock = 4096;
 
         readonly IComputeShader shader;
-        readonly int countKernel, sumKernel, scanKernel, startsKernel, scatterKernel;
-        readonly int particleCount, blockCount;
+        readonly int countKernel, sumRunsKernel, sumLevelKernel, scanLevelKernel, startsKernel, listKernel, scatterKernel;
+        readonly int particleCount;
+        readonly (int first, int count)[] levels;
 
         public CountingSpatialSort(IComputeDevice device, ParticleBuffers p, int cellCount) : base(device)
         {
             particleCount = p.Count;
-            blockCount = (cellCount + CellsPerScanBlock - 1) / CellsPerScanBlock;
+            levels = ScanLevels(cellCount);
             shader = device.LoadShader("CountingSort");
             countKernel = shader.FindKernel("CountCells");
-            sumKernel = shader.FindKernel("SumCellBlocks");
-            scanKernel = shader.FindKernel("ScanCellBlocks");
+            sumRunsKernel = shader.FindKernel("SumCellRuns");
+            sumLevelKernel = shader.FindKernel("SumBlockSums");
+            scanLevelKernel = shader.FindKernel("ScanBlockSums");
             startsKernel = shader.FindKernel("WriteCellStarts");
+            listKernel = shader.FindKernel("ListCellMembers");
             scatterKernel = shader.FindKernel("ScatterParticles");
 
+            var (lastFirst, lastCount) = levels[levels.Length - 1];
+            int blockSumCount = lastFirst + lastCount;
             IComputeBuffer keys = Create(p.Count, sizeof(uint));
-            IComputeBuffer ranks = Create(p.Count, sizeof(uint));
+            IComputeBuffer arrivals = Create(p.Count, sizeof(uint));
+            IComputeBuffer members = Create(p.Count, sizeof(uint));
             IComputeBuffer counts = Create(cellCount, sizeof(uint));
-            IComputeBuffer blockSums = Create(blockCount, sizeof(uint));
+            IComputeBuffer blockSums = Create(blockSumCount, sizeof(uint));
             CellStarts = Create(cellCount + 1, sizeof(uint));
-            CellTableBytes = sizeof(uint) * (2L * cellCount + 1 + blockCount);
+            CellTableBytes = sizeof(uint) * (2L * cellCount + 1 + blockSumCount);
 
             shader.SetConstantBuffer("FluidConstants", p.Constants);
             shader.SetBuffer(countKernel, "Positions", p.Positions);
             shader.SetBuffer(countKernel, "SortKeys", keys);
-            shader.SetBuffer(countKernel, "CellRanks", ranks);
+            shader.SetBuffer(countKernel, "ArrivalRanks", arrivals);
             shader.SetBuffer(countKernel, "CellCounts", counts);
-            shader.SetBuffer(sumKernel, "CellCounts", counts);
-            shader.SetBuffer(sumKernel, "CellBlockSums", blockSums);
-            shader.SetBuffer(scanKernel, "CellBlockSums", blockSums);
-            shader.SetBuffer(scanKernel, "CellStarts", CellStarts);
-            shader.SetBuffer(startsKernel, "CellBlockSums", blockSums);
+            shader.SetBuffer(sumRunsKernel, "CellCounts", counts);
+            shader.SetBuffer(sumRunsKernel, "BlockSums", blockSums);
+            shader.SetBuffer(sumLevelKernel, "BlockSums", blockSums);
+            shader.SetBuffer(scanLevelKernel, "BlockSums", blockSums);
             shader.SetBuffer(startsKernel, "CellCounts", counts);
+            shader.SetBuffer(startsKernel, "BlockSums", blockSums);
             shader.SetBuffer(startsKernel, "CellStarts", CellStarts);
+            shader.SetBuffer(listKernel, "SortKeys", keys);
+            shader.SetBuffer(listKernel, "ArrivalRanks", arrivals);
+            shader.SetBuffer(listKernel, "CellStarts", CellStarts);
+            shader.SetBuffer(listKernel, "CellMembers", members);
             shader.SetBuffer(scatterKernel, "SortKeys", keys);
-            shader.SetBuffer(scatterKernel, "CellRanks", ranks);
             shader.SetBuffer(scatterKernel, "CellStarts", CellStarts);
+            shader.SetBuffer(scatterKernel, "CellMembers", members);
             BindCopy(shader, scatterKernel, p);
         }
+
+        /// <summary>
+        /// Where each level of sums above the cells starts in BlockSums and how many entries it has:
+        /// level 0 holds one sum per run of CellsPerRun cells, each further level one per ItemsPerScanBlock
+        /// entries of the level below, up to a level that one group scans.
+        /// </summary>
+        public static (int first, int count)[] ScanLevels(int cellCount)
+        {
+            var levels = new List<(int first, int count)>();
+            int first = 0, count = Math.Max(1, (cellCount + CellsPerRun - 1) / CellsPerRun);
+            levels.Add((first, count));
+            while (count > ItemsPerScanBlock)
+            {
+                first += count;
+                count = Blocks(count);
+                levels.Add((first, count));
+            }
+            return levels.ToArray();
+        }
+
+        static int Blocks(int items) => Math.Max(1, (items + ItemsPerScanBlock - 1) / ItemsPerScanBlock);
 
         public override void Build()
         {
             shader.Dispatch(countKernel, Groups(particleCount, shader, countKernel), 1, 1);
-            shader.Dispatch(sumKernel, Groups(blockCount, shader, sumKernel), 1, 1);
-            shader.Dispatch(scanKernel, 1, 1, 1);
-            shader.Dispatch(startsKernel, Groups(blockCount, shader, startsKernel), 1, 1);
+            shader.Dispatch(sumRunsKernel, Groups(levels[0].count, shader, sumRunsKernel), 1, 1);
+            for (int l = 1; l < levels.Length; l++)
+                DispatchLevel(sumLevelKernel, levels[l - 1], levels[l].first);
+            const int NoTotals = -1;
+            for (int l = levels.Length - 1; l >= 0; l--)
+                DispatchLevel(scanLevelKernel, levels[l], l + 1 < levels.Length ? levels[l + 1].first : NoTotals);
+            shader.Dispatch(startsKernel, Groups(levels[0].count, shader, startsKernel), 1, 1);
+            shader.Dispatch(listKernel, Groups(particleCount, shader, listKernel), 1, 1);
             shader.Dispatch(scatterKernel, Groups(particleCount, shader, scatterKernel), 1, 1);
+        }
+
+        void DispatchLevel(int kernel, (int first, int count) level, int totals)
+        {
+            shader.SetInt("ScanLevelFirst", level.first);
+            shader.SetInt("ScanLevelCount", level.count);
+            shader.SetInt("ScanLevelTotals", totals);
+            shader.Dispatch(kernel, Blocks(level.count), 1, 1);
         }
     }
 
