@@ -65,6 +65,9 @@ namespace Rill.Sph.Host.Cli
                     string slowest = string.Join(", ", kernels.OrderByDescending(k => k.Value).Take(3).Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.00}"));
                     stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} " +
                                      $"{row["meanNeighbours"],7:0.0} {row["meanCandidates"],8:0.0} {row["bytesPerParticle"],7:0.0} {(long)row["cellTableBytes"] / 1024.0,8:0.0}  {slowest}");
+                    var perPair = (Dictionary<string, double>)row["nsPerPairPerPass"];
+                    if (perPair.Count > 0)
+                        stdout.WriteLine($"{"",42}ns per neighbour pair per pass: {string.Join(", ", perPair.Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.0}"))}");
                 }
 
             string path = Path.Combine(outDir, "bench.json");
@@ -109,6 +112,22 @@ namespace Rill.Sph.Host.Cli
             return scene;
         }
 
+        static readonly Dictionary<string, bool> neighbourPasses = new Dictionary<string, bool>();
+
+        /// <summary>
+        /// Whether a timed kernel ("Shader.Kernel") is a pass over neighbours: it reads CellStarts without
+        /// writing it, as every kernel that walks the rows of NeighbourRows.hlsl does, and no sort does.
+        /// </summary>
+        static bool NeighbourPass(VulkanComputeDevice device, string timed)
+        {
+            if (neighbourPasses.TryGetValue(timed, out bool known)) return known;
+            string[] names = timed.Split('.');
+            var shader = (VulkanComputeShader)device.LoadShader(names[0]);
+            bool pass = shader.Reflect(shader.FindKernel(names[1])).Bindings.Any(b => b.Name == "CellStarts" && b.IsReadOnly);
+            neighbourPasses[timed] = pass;
+            return pass;
+        }
+
         static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps)
         {
             using var solver = new FluidSolver(device, scene);
@@ -125,8 +144,14 @@ namespace Rill.Sph.Host.Cli
                 times.Add(clock.Elapsed.TotalMilliseconds);
             }
             var kernels = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / steps);
+            var dispatches = device.Timings.ToDictionary(t => t.Key, t => t.Value.Dispatches);
             var (particleBytes, cellBytes) = solver.MemoryBytes;
             NeighbourCount[] counts = solver.CountNeighbours();
+            double pairs = counts.Sum(c => (double)c.WithinRadius);
+            // Per dispatch, so that an iterative method's passes count one by one; the pairs are ordered
+            // (i, j) with j within h of i, which is what each particle's thread visits.
+            var nsPerPair = kernels.Where(k => NeighbourPass(device, k.Key) && pairs > 0)
+                .ToDictionary(k => k.Key, k => k.Value * steps / dispatches[k.Key] * 1e6 / pairs);
             return new Dictionary<string, object>
             {
                 ["particles"] = solver.ParticleCount,
@@ -136,6 +161,7 @@ namespace Rill.Sph.Host.Cli
                 ["p10"] = Simulation.Percentile(times, 0.1),
                 ["p90"] = Simulation.Percentile(times, 0.9),
                 ["kernelMsPerStep"] = kernels,
+                ["nsPerPairPerPass"] = nsPerPair,
                 ["meanNeighbours"] = counts.Average(c => (double)c.WithinRadius),
                 ["meanCandidates"] = counts.Average(c => (double)c.Candidates),
                 ["bytesPerParticle"] = (double)particleBytes / solver.ParticleCount,
