@@ -54,7 +54,7 @@ namespace Rill.Sph.Tests.Host
 
         /// <summary>
         /// The counting sort equals a stable sort by cell of the unsorted arrays, whatever order its atomics
-        /// ran in, with one and two levels of sums (32 x 4096 cells take one, one more cell two).
+        /// ran in, with one and two levels of sums (64 x 8192 cells take one, one more cell two).
         /// Ids are a permutation, so order by id and order by unsorted index are told apart.
         /// </summary>
         [TestCase(1, 1, Cells.OneCell)]
@@ -66,8 +66,8 @@ namespace Rill.Sph.Tests.Host
         [TestCase(30000, 20000, Cells.Random)]
         [TestCase(30000, 20000, Cells.Reversed)]
         [TestCase(30000, 20000, Cells.Runs)]
-        [TestCase(5000, 32 * 4096, Cells.Random)]
-        [TestCase(5000, 32 * 4096 + 1, Cells.Random)]
+        [TestCase(5000, 64 * 8192, Cells.Random)]
+        [TestCase(5000, 64 * 8192 + 1, Cells.Random)]
         [TestCase(70000, 3 * 1024 * 1024 + 5, Cells.Random)]
         public void CountingSortIsStable(int count, int cellCount, Cells pattern)
         {
@@ -165,7 +165,7 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
-        public void ScanLevelsCoverEveryCell([Values(1, 32, 33, 32 * 4096, 32 * 4096 + 1, CellGrid.MaxCells)] int cells)
+        public void ScanLevelsCoverEveryCell([Values(1, 64, 65, 64 * 8192, 64 * 8192 + 1, CellGrid.MaxCells)] int cells)
         {
             var levels = CountingSpatialSort.ScanLevels(cells);
             int below = cells;

@@ -6,7 +6,7 @@ namespace Rill.Sph.Core
     /// <summary>How the particles are put into cell order each substep.</summary>
     public enum NeighbourSort
     {
-        /// <summary>Stable counting sort (count, prefix-sum, scatter by rank): six dispatches at any particle count (two more per factor of 1024 cells past a million); ties keep the unsorted order.</summary>
+        /// <summary>Stable counting sort (count, prefix-sum, scatter by rank): five dispatches at any particle count (seven past 524,288 cells); ties keep the unsorted order.</summary>
         Counting,
         /// <summary>Bitonic sort of (key, index) pairs: log2(n) (log2(n) + 1) / 2 passes, deterministic order.</summary>
         Bitonic,
@@ -85,14 +85,14 @@ namespace Rill.Sph.Core
     /// </summary>
     public sealed class CountingSpatialSort : SpatialSort
     {
-        /// <summary>CELLS_PER_RUN of the shader: consecutive cells one thread counts and writes the starts of.</summary>
-        public const int CellsPerRun = 32;
+        /// <summary>CELLS_PER_RUN of the shader: consecutive cells that share a count and one thread that writes their starts.</summary>
+        public const int CellsPerRun = 64;
 
         /// <summary>SCAN_ITEMS of Shaders/Neighbours/BlockScan.hlsl: entries one group of the prefix sum covers.</summary>
-        public const int ItemsPerScanBlock = 4096;
+        public const int ItemsPerScanBlock = 8192;
 
         readonly IComputeShader shader;
-        readonly int countKernel, sumRunsKernel, sumLevelKernel, scanLevelKernel, startsKernel, listKernel, scatterKernel;
+        readonly int countKernel, sumLevelKernel, scanLevelKernel, startsKernel, listKernel, scatterKernel;
         readonly int particleCount;
         readonly (int first, int count)[] levels;
 
@@ -102,7 +102,6 @@ namespace Rill.Sph.Core
             levels = ScanLevels(cellCount);
             shader = device.LoadShader("CountingSort");
             countKernel = shader.FindKernel("CountCells");
-            sumRunsKernel = shader.FindKernel("SumCellRuns");
             sumLevelKernel = shader.FindKernel("SumBlockSums");
             scanLevelKernel = shader.FindKernel("ScanBlockSums");
             startsKernel = shader.FindKernel("WriteCellStarts");
@@ -124,8 +123,7 @@ namespace Rill.Sph.Core
             shader.SetBuffer(countKernel, "SortKeys", keys);
             shader.SetBuffer(countKernel, "ArrivalRanks", arrivals);
             shader.SetBuffer(countKernel, "CellCounts", counts);
-            shader.SetBuffer(sumRunsKernel, "CellCounts", counts);
-            shader.SetBuffer(sumRunsKernel, "BlockSums", blockSums);
+            shader.SetBuffer(countKernel, "BlockSums", blockSums);
             shader.SetBuffer(sumLevelKernel, "BlockSums", blockSums);
             shader.SetBuffer(scanLevelKernel, "BlockSums", blockSums);
             shader.SetBuffer(startsKernel, "CellCounts", counts);
@@ -165,7 +163,6 @@ namespace Rill.Sph.Core
         public override void Build()
         {
             shader.Dispatch(countKernel, Groups(particleCount, shader, countKernel), 1, 1);
-            shader.Dispatch(sumRunsKernel, Groups(levels[0].count, shader, sumRunsKernel), 1, 1);
             for (int l = 1; l < levels.Length; l++)
                 DispatchLevel(sumLevelKernel, levels[l - 1], levels[l].first);
             const int NoTotals = -1;

@@ -10,7 +10,7 @@
 // one leaf per thread.
 
 #define SCAN_THREADS 256
-#define SCAN_ITEMS_PER_THREAD 16
+#define SCAN_ITEMS_PER_THREAD 32
 #define SCAN_ITEMS (SCAN_THREADS * SCAN_ITEMS_PER_THREAD)   // mirrored by CountingSpatialSort.ItemsPerScanBlock
 
 groupshared uint scanTree[SCAN_THREADS];

@@ -10,7 +10,7 @@ using Rill.Sph.Host.Vulkan;
 namespace Rill.Sph.Host.Cli
 {
     /// <summary>
-    /// `rill bench [--method muller2003|wcsph|dfsph]`: ms per step and per kernel of the dam-break sample at
+    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]`: ms per step and per kernel of the dam-break sample at
     /// several particle counts, on the current device. The block is refilled at the spacing that gives the
     /// count; h = ratio x spacing (two ratios for Muller2003, 2 for the cubic spline of Wcsph and Dfsph, whose
     /// settings are FluidSettings.Water's). Dfsph rows add the iterations per step.
@@ -27,6 +27,7 @@ namespace Rill.Sph.Host.Cli
             long steps = options.Long("--steps", 1, 100000) ?? 20;
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
             string methodText = options.String("--method") ?? "muller2003";
+            string sortText = options.String("--sort") ?? "both";
             options.ThrowIfUnused();
             PressureMethod method = methodText switch
             {
@@ -34,6 +35,13 @@ namespace Rill.Sph.Host.Cli
                 "wcsph" => PressureMethod.Wcsph,
                 "dfsph" => PressureMethod.Dfsph,
                 _ => throw new UsageException($"--method {methodText}: must be muller2003, wcsph or dfsph"),
+            };
+            NeighbourSort[] sorts = sortText switch
+            {
+                "both" => new[] { NeighbourSort.Counting, NeighbourSort.Bitonic },
+                "counting" => new[] { NeighbourSort.Counting },
+                "bitonic" => new[] { NeighbourSort.Bitonic },
+                _ => throw new UsageException($"--sort {sortText}: must be counting, bitonic or both"),
             };
             double[] ratios = method == PressureMethod.Muller2003 ? Ratios : new[] { 2.0 };
             int[] sizes = ParseSizes(sizesText);
@@ -45,7 +53,7 @@ namespace Rill.Sph.Host.Cli
             stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
 
             var rows = new List<Dictionary<string, object>>();
-            foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
+            foreach (NeighbourSort sort in sorts)
             foreach (double ratio in ratios)
                 foreach (int target in sizes)
                 {
