@@ -10,7 +10,7 @@ using Rill.Sph.Host.Vulkan;
 namespace Rill.Sph.Host.Cli
 {
     /// <summary>
-    /// `rill bench [--method muller2003|wcsph|dfsph]`: ms per step and per kernel of the dam-break sample at
+    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]`: ms per step and per kernel of the dam-break sample at
     /// several particle counts, on the current device. The block is refilled at the spacing that gives the
     /// count; h = ratio x spacing (two ratios for Muller2003, 2 for the cubic spline of Wcsph and Dfsph, whose
     /// settings are FluidSettings.Water's). Dfsph rows add the iterations per step.
@@ -27,6 +27,7 @@ namespace Rill.Sph.Host.Cli
             long steps = options.Long("--steps", 1, 100000) ?? 20;
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
             string methodText = options.String("--method") ?? "muller2003";
+            string sortText = options.String("--sort") ?? "both";
             options.ThrowIfUnused();
             PressureMethod method = methodText switch
             {
@@ -34,6 +35,13 @@ namespace Rill.Sph.Host.Cli
                 "wcsph" => PressureMethod.Wcsph,
                 "dfsph" => PressureMethod.Dfsph,
                 _ => throw new UsageException($"--method {methodText}: must be muller2003, wcsph or dfsph"),
+            };
+            NeighbourSort[] sorts = sortText switch
+            {
+                "both" => new[] { NeighbourSort.Counting, NeighbourSort.Bitonic },
+                "counting" => new[] { NeighbourSort.Counting },
+                "bitonic" => new[] { NeighbourSort.Bitonic },
+                _ => throw new UsageException($"--sort {sortText}: must be counting, bitonic or both"),
             };
             double[] ratios = method == PressureMethod.Muller2003 ? Ratios : new[] { 2.0 };
             int[] sizes = ParseSizes(sizesText);
@@ -45,7 +53,7 @@ namespace Rill.Sph.Host.Cli
             stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
 
             var rows = new List<Dictionary<string, object>>();
-            foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
+            foreach (NeighbourSort sort in sorts)
             foreach (double ratio in ratios)
                 foreach (int target in sizes)
                 {
@@ -65,6 +73,9 @@ namespace Rill.Sph.Host.Cli
                     string slowest = string.Join(", ", kernels.OrderByDescending(k => k.Value).Take(3).Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.00}"));
                     stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} " +
                                      $"{row["meanNeighbours"],7:0.0} {row["meanCandidates"],8:0.0} {row["bytesPerParticle"],7:0.0} {(long)row["cellTableBytes"] / 1024.0,8:0.0}  {slowest}");
+                    var perPair = (Dictionary<string, double>)row["nsPerPairPerPass"];
+                    if (perPair.Count > 0)
+                        stdout.WriteLine($"{"",42}ns per neighbour pair per pass: {string.Join(", ", perPair.Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.0}"))}");
                 }
 
             string path = Path.Combine(outDir, "bench.json");
@@ -109,6 +120,22 @@ namespace Rill.Sph.Host.Cli
             return scene;
         }
 
+        static readonly Dictionary<string, bool> neighbourPasses = new Dictionary<string, bool>();
+
+        /// <summary>
+        /// Whether a timed kernel ("Shader.Kernel") is a pass over neighbours: it reads CellStarts without
+        /// writing it, as every kernel that walks the rows of NeighbourRows.hlsl does, and no sort does.
+        /// </summary>
+        static bool NeighbourPass(VulkanComputeDevice device, string timed)
+        {
+            if (neighbourPasses.TryGetValue(timed, out bool known)) return known;
+            string[] names = timed.Split('.');
+            var shader = (VulkanComputeShader)device.LoadShader(names[0]);
+            bool pass = shader.Reflect(shader.FindKernel(names[1])).Bindings.Any(b => b.Name == "CellStarts" && b.IsReadOnly);
+            neighbourPasses[timed] = pass;
+            return pass;
+        }
+
         static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps)
         {
             using var solver = new FluidSolver(device, scene);
@@ -125,8 +152,14 @@ namespace Rill.Sph.Host.Cli
                 times.Add(clock.Elapsed.TotalMilliseconds);
             }
             var kernels = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / steps);
+            var dispatches = device.Timings.ToDictionary(t => t.Key, t => t.Value.Dispatches);
             var (particleBytes, cellBytes) = solver.MemoryBytes;
             NeighbourCount[] counts = solver.CountNeighbours();
+            double pairs = counts.Sum(c => (double)c.WithinRadius);
+            // Per dispatch, so that an iterative method's passes count one by one; the pairs are ordered
+            // (i, j) with j within h of i, which is what each particle's thread visits.
+            var nsPerPair = kernels.Where(k => NeighbourPass(device, k.Key) && pairs > 0)
+                .ToDictionary(k => k.Key, k => k.Value * steps / dispatches[k.Key] * 1e6 / pairs);
             return new Dictionary<string, object>
             {
                 ["particles"] = solver.ParticleCount,
@@ -136,6 +169,7 @@ namespace Rill.Sph.Host.Cli
                 ["p10"] = Simulation.Percentile(times, 0.1),
                 ["p90"] = Simulation.Percentile(times, 0.9),
                 ["kernelMsPerStep"] = kernels,
+                ["nsPerPairPerPass"] = nsPerPair,
                 ["meanNeighbours"] = counts.Average(c => (double)c.WithinRadius),
                 ["meanCandidates"] = counts.Average(c => (double)c.Candidates),
                 ["bytesPerParticle"] = (double)particleBytes / solver.ParticleCount,
