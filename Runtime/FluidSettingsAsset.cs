@@ -54,7 +54,7 @@ namespace Rill.Sph
         [Tooltip("Acceleration of gravity in world space (m/s²).")]
         public Vector3 gravity = new Vector3(Defaults.Gravity.X, Defaults.Gravity.Y, Defaults.Gravity.Z);
 
-        [Tooltip("How particles are put into cell order each substep. Counting is faster; Bitonic gives bit-for-bit repeatable runs.")]
+        [Tooltip("How particles are put into cell order each substep. Both give the same order and bit-for-bit repeatable runs; Counting is faster.")]
         public NeighbourSort sort = Defaults.Sort;
 
         [Tooltip("Dfsph's error bounds, iteration limits and warm start; read only when Method is Dfsph.")]
