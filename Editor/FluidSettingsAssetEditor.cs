@@ -21,7 +21,7 @@ namespace Rill.Sph.Editor
                                     $"Particle mass: {settings.ParticleMass * 1000:0.###} g.", MessageType.Info);
 
             EditorGUILayout.BeginHorizontal();
-            foreach (FluidPreset preset in new[] { FluidPreset.Water, FluidPreset.Viscous })
+            foreach (FluidPreset preset in new[] { FluidPreset.Water, FluidPreset.Honey, FluidPreset.Seed2003 })
                 if (GUILayout.Button(ObjectNames.NicifyVariableName(preset.ToString())))
                 {
                     Undo.RecordObject(asset, $"Apply {preset} preset");

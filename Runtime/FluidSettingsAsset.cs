@@ -6,10 +6,12 @@ namespace Rill.Sph
 {
     public enum FluidPreset
     {
-        /// <summary>The defaults: the dam-break sample's parameters.</summary>
+        /// <summary>The defaults: Dfsph, incompressible, at 0.01 Pa s, ten times water's viscosity, which 2 cm particles need (FluidSettings.Water).</summary>
         Water,
-        /// <summary>Ten times the viscosity: slow, honey-like flow.</summary>
-        Viscous,
+        /// <summary>Dfsph at 10 Pa s: the slow, thick look of Rill 0.1 (FluidSettings.Honey).</summary>
+        Honey,
+        /// <summary>The seed's Müller et al. 2003 method and parameters, to reproduce its results (FluidSettings.Seed2003).</summary>
+        Seed2003,
     }
 
     /// <summary>
@@ -21,19 +23,19 @@ namespace Rill.Sph
     {
         static readonly FluidSettings Defaults = new FluidSettings();
 
-        [Tooltip("How pressure keeps the fluid incompressible. Muller2003 is the seed's method and the default; Wcsph (Becker & Teschner 2007) and Dfsph (Bender & Koschier 2017) use the cubic spline (set the radius to twice the spacing); Wcsph runs on the compute shaders only, Dfsph on the Burst solver too. Documentation~/methods.md.")]
+        [Tooltip("How pressure keeps the fluid incompressible. Dfsph (Bender & Koschier 2017, the default) keeps the density at rest with large steps; Muller2003 is the seed's method; Wcsph (Becker & Teschner 2007) is experimental. Dfsph and Wcsph use the cubic spline (set the radius to twice the spacing); Wcsph runs on the compute shaders only, Dfsph and Muller2003 on the Burst solver too. Documentation~/methods.md.")]
         public PressureMethod method = Defaults.Method;
 
         [Tooltip("Distance between neighbouring particles at rest (m). Each particle carries rest density × spacing³ of mass. Changing it refills the fluid.")]
         [Min(0.001f)] public float particleSpacing = Defaults.ParticleSpacing;
 
-        [Tooltip("Kernel support radius h (m), 1 to 4 times the spacing; 1.7 gives about 20 neighbours.")]
+        [Tooltip("Kernel support radius h (m), 1 to 4 times the spacing: twice the spacing for Dfsph and Wcsph, 1.7 times for Muller2003.")]
         [Min(0.001f)] public float smoothingRadius = Defaults.SmoothingRadius;
 
         [Tooltip("Rest density ρ0 (kg/m³); 1000 for water.")]
         [Min(1f)] public float restDensity = Defaults.RestDensity;
 
-        [Tooltip("k in the equation of state p = k (ρ − ρ0) (m²/s²). Stiffer compresses less but needs shorter time steps: √k is the speed of sound.")]
+        [Tooltip("Muller2003 only: k in the equation of state p = k (ρ − ρ0) (m²/s²). Stiffer compresses less but needs shorter time steps: √k is the speed of sound.")]
         [Min(1f)] public float stiffness = Defaults.Stiffness;
 
         [Tooltip("Dynamic viscosity μ (Pa·s). 0 turns the viscosity pass off.")]
@@ -86,20 +88,26 @@ namespace Rill.Sph
 
         public void ApplyPreset(FluidPreset preset)
         {
-            method = Defaults.Method;
-            dfsph = new DfsphSettings();
-            wcsph = new WcsphSettings();
-            particleSpacing = Defaults.ParticleSpacing;
-            smoothingRadius = Defaults.SmoothingRadius;
-            restDensity = Defaults.RestDensity;
-            stiffness = Defaults.Stiffness;
-            viscosity = preset == FluidPreset.Viscous ? 10 * Defaults.Viscosity : Defaults.Viscosity;
-            timeStep = Defaults.TimeStep;
-            adaptiveTimeStep = Defaults.AdaptiveTimeStep;
-            courantNumber = Defaults.CourantNumber;
-            restitution = preset == FluidPreset.Viscous ? 0f : Defaults.Restitution;
-            gravity = new Vector3(Defaults.Gravity.X, Defaults.Gravity.Y, Defaults.Gravity.Z);
-            sort = Defaults.Sort;
+            FluidSettings p = preset switch
+            {
+                FluidPreset.Honey => FluidSettings.Honey(),
+                FluidPreset.Seed2003 => FluidSettings.Seed2003(),
+                _ => FluidSettings.Water(),
+            };
+            method = p.Method;
+            dfsph = p.Dfsph.Clone();
+            wcsph = p.Wcsph.Clone();
+            particleSpacing = p.ParticleSpacing;
+            smoothingRadius = p.SmoothingRadius;
+            restDensity = p.RestDensity;
+            stiffness = p.Stiffness;
+            viscosity = p.Viscosity;
+            timeStep = p.TimeStep;
+            adaptiveTimeStep = p.AdaptiveTimeStep;
+            courantNumber = p.CourantNumber;
+            restitution = p.Restitution;
+            gravity = new Vector3(p.Gravity.X, p.Gravity.Y, p.Gravity.Z);
+            sort = p.Sort;
         }
 
         /// <summary>Whether these are the values s was made from: running simulators compare each frame, so edits from the inspector and from scripts both take effect.</summary>

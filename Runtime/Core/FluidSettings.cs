@@ -5,22 +5,22 @@ using System.Numerics;
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// The physical and numerical parameters of a run, in SI units. The defaults are still those of
-    /// Rill 0.1 (Muller2003, see Seed2003); Water() is the Dfsph preset (Documentation~/methods.md says
-    /// why Dfsph is not the default yet). Plain fields so that Unity can serialize them. Each method
-    /// reads only its own block (Dfsph, Wcsph; Stiffness is Muller2003's) besides the shared fields.
+    /// The physical and numerical parameters of a run, in SI units. The defaults are Water(): Dfsph at
+    /// 2 cm spacing; Seed2003() keeps the defaults of Rill 0.1. Plain fields so that Unity can serialize
+    /// them. Each method reads only its own block (Dfsph, Wcsph; Stiffness is Muller2003's) besides the
+    /// shared fields.
     /// </summary>
     [Serializable]
     public sealed class FluidSettings
     {
         /// <summary>How pressure keeps the fluid incompressible (Documentation~/methods.md).</summary>
-        public PressureMethod Method = PressureMethod.Muller2003;
+        public PressureMethod Method = PressureMethod.Dfsph;
 
         /// <summary>Distance between neighbouring particles at rest (m); each particle carries RestDensity * spacing^3 of mass.</summary>
         public float ParticleSpacing = 0.02f;
 
         /// <summary>Kernel support radius h (m), also the cell size of the neighbour grid; Wcsph and Dfsph's cubic spline wants twice the spacing.</summary>
-        public float SmoothingRadius = 0.034f;
+        public float SmoothingRadius = 0.04f;
 
         /// <summary>Rest density rho0 (kg/m^3).</summary>
         public float RestDensity = 1000f;
@@ -28,18 +28,18 @@ namespace Rill.Sph.Core
         /// <summary>Muller2003 only: k in the equation of state p = k (rho - rho0) (m^2/s^2); sqrt(k) is the speed of sound.</summary>
         public float Stiffness = 300f;
 
-        /// <summary>Dynamic viscosity mu (Pa s); 0 skips the viscosity term altogether. Water is 0.001.</summary>
-        public float Viscosity = 10f;
+        /// <summary>Dynamic viscosity mu (Pa s); 0 skips the viscosity term altogether. Water is 0.001; the default, 0.01, damps what 2 cm particles cannot resolve.</summary>
+        public float Viscosity = 0.01f;
 
         /// <summary>Length of one substep (s); with AdaptiveTimeStep, the longest a substep may be.</summary>
-        public float TimeStep = 4e-4f;
+        public float TimeStep = 4e-3f;
 
         /// <summary>
         /// Shorten each substep on the GPU to the limits of Morris, Fox &amp; Zhu 1997 (sec. 2.4):
         /// CourantNumber h / (c + v_max), CourantNumber sqrt(h / a_max) and 0.125 h^2 / nu, with c the
         /// method's speed of sound (none for Dfsph: its limit is the CFL condition on velocity).
         /// </summary>
-        public bool AdaptiveTimeStep = false;
+        public bool AdaptiveTimeStep = true;
 
         /// <summary>lambda in the adaptive limits; Morris et al. use 0.25.</summary>
         public float CourantNumber = 0.25f;
@@ -89,15 +89,11 @@ namespace Rill.Sph.Core
 
         public float ParticleMass => RestDensity * ParticleSpacing * ParticleSpacing * ParticleSpacing;
 
-        /// <summary>Water with Dfsph at this spacing: h = 2 spacing for the cubic spline, 0.01 Pa s, the clock on with steps up to 4 ms.</summary>
+        /// <summary>The defaults at this spacing: Dfsph, h = 2 spacing for the cubic spline, 0.01 Pa s, the clock on with steps up to 4 ms.</summary>
         public static FluidSettings Water(float spacing = 0.02f) => new FluidSettings
         {
-            Method = PressureMethod.Dfsph,
             ParticleSpacing = spacing,
             SmoothingRadius = 2 * spacing,
-            Viscosity = 0.01f,
-            TimeStep = 4e-3f,
-            AdaptiveTimeStep = true,
         };
 
         /// <summary>Dfsph with 10 Pa s, ten thousand times water's viscosity: the slow, thick look of Rill 0.1.</summary>
@@ -109,10 +105,17 @@ namespace Rill.Sph.Core
         }
 
         /// <summary>
-        /// The defaults of Rill 0.1 and the seed dissertation, and still of every field: Müller et al. 2003 with
-        /// k = 300, mu = 10 Pa s and a fixed 0.4 ms step at h = 1.7 spacing, to reproduce the seed's results.
+        /// The defaults of Rill 0.1 and the seed dissertation: Müller et al. 2003 with k = 300, mu = 10 Pa s and a
+        /// fixed 0.4 ms step at h = 1.7 spacing, to reproduce the seed's results.
         /// </summary>
-        public static FluidSettings Seed2003() => new FluidSettings();
+        public static FluidSettings Seed2003() => new FluidSettings
+        {
+            Method = PressureMethod.Muller2003,
+            SmoothingRadius = 0.034f,
+            Viscosity = 10f,
+            TimeStep = 4e-4f,
+            AdaptiveTimeStep = false,
+        };
 
         public FluidSettings Clone()
         {

@@ -303,18 +303,22 @@ namespace Rill.Sph.Tests
         }
 
         [Test]
-        [Ignore("Known limit, issue 7: a block resting on the floor does not come to rest. Its pressure cycles between 0 and " +
-                "ten times hydrostatic every 50 ms or so (the block bounces on the floor), whatever the tolerance (to 5e-6), the warm " +
-                "start (0, 0.5, 1), the divergence solve (on, off), the step (1 to 4 ms) or the viscosity (up to 50 Pa s) " +
-                "(Documentation~/methods.md, \"Open problems\").")]
-        public void ABlockOnTheFloorStaysAtRestDensity()
+        public void AColumnOnTheFloorComesToRest()
         {
+            // The block on the floor, viscous enough (50 Pa s) to damp the sloshing that the settling of its free
+            // surface starts: with the whole of last step's pressure as the warm start it keeps bouncing on the floor
+            // (RMS speed 0.05 m/s after 0.8 s, the pressure cycling from 0 to ten times hydrostatic).
             FluidScene scene = Scene(new Box(Vector3.Zero, new Vector3(6 * Spacing, 12 * Spacing, 6 * Spacing)));
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(6 * Spacing))));
+            scene.Settings.Viscosity = 50;
+            scene.Settings.TimeStep = 2e-3f;
             var reference = new DfsphReference(scene);
-            reference.Step(8);
-            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.LessThanOrEqualTo(scene.Settings.Dfsph.MaxDensityError));
-            Assert.That(reference.Velocities.Max(v => v.Length), Is.LessThan(0.1));
+            reference.Step(400);
+            double rms = Math.Sqrt(reference.Velocities.Average(v => Double3.Dot(v, v)));
+            TestContext.Progress.WriteLine($"after {reference.Count} particles' 0.8 s: RMS speed {rms:G3} m/s, max {reference.Velocities.Max(v => v.Length):G3} m/s, " +
+                $"mean compression {MeanCompression(reference, scene.Settings.RestDensity):P3}");
+            Assert.That(rms, Is.LessThan(0.01));
+            Assert.That(MeanCompression(reference, scene.Settings.RestDensity), Is.LessThanOrEqualTo(1e-3));
         }
     }
 }

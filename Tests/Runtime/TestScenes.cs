@@ -9,18 +9,18 @@ namespace Rill.Sph.Tests
     /// <summary>Scenes and comparisons shared by the backend tests: the host's GpuVsReferenceTests, in Unity.</summary>
     static class TestScenes
     {
-        /// <summary>A block of a few hundred particles settling in a small box.</summary>
+        /// <summary>A block of a few hundred particles settling in a small box, with the seed's method (Seed2003).</summary>
         public static FluidScene SettlingBlock()
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.24f, 0.3f, 0.24f)), Jitter = 0.1f, Seed = 11 };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.24f, 0.3f, 0.24f)), Jitter = 0.1f, Seed = 11, Settings = FluidSettings.Seed2003() };
             scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.02f, 0, 0.02f), new Vector3(0.18f, 0.16f, 0.18f))));
             return scene;
         }
 
-        /// <summary>Samples~/DamBreak's box and block, filled at the spacing that gives about `particles` particles.</summary>
+        /// <summary>Samples~/DamBreak's box and block, filled at the spacing that gives about `particles` particles, with the seed's method.</summary>
         public static FluidScene DamBreak(int particles)
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(1.6f, 1.0f, 0.4f)) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(1.6f, 1.0f, 0.4f)), Settings = FluidSettings.Seed2003() };
             var block = new Box(Vector3.Zero, new Vector3(0.4f, 0.8f, 0.4f));
             float spacing = (float)System.Math.Cbrt(0.4 * 0.8 * 0.4 / particles);
             scene.Settings.ParticleSpacing = spacing;

@@ -56,10 +56,11 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void DfsphTakesTheVulkanSolversStepsAndIterations()
         {
-            // BurstSolverTests' falling block: free fall, landing (wall terms, penetrations) and, from step 34, a CFL-limited dt.
+            // BurstSolverTests' falling block thrown down and sideways at 2.9 m/s: the CFL condition shortens the steps from
+            // the start, and the landing brings in the wall terms and the clamp.
             FluidScene scene = TestScenes.SettlingBlock();
             scene.Settings = FluidSettings.Water();
-            scene.Blocks[0] = new FluidBlock(new Box(new Vector3(0.02f, 0.04f, 0.02f), new Vector3(0.18f, 0.2f, 0.18f)));
+            scene.Blocks[0] = new FluidBlock(new Box(new Vector3(0.02f, 0.04f, 0.02f), new Vector3(0.18f, 0.2f, 0.18f)), new Vector3(1.5f, -2.5f, 0));
             using var burst = new BurstFluidSolver(scene);
             using var gpu = new FluidSolver(Gpu.Device, scene);
             const int steps = 40;

@@ -89,7 +89,7 @@ namespace Rill.Sph.Tests.Host
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
             foreach (bool adaptive in new[] { false, true })
             {
-                var scene = new FluidScene { Container = new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.2f, 0.2f, 0.2f)) };
+                var scene = new FluidScene { Container = new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.2f, 0.2f, 0.2f)), Settings = FluidSettings.Seed2003() };
                 scene.Blocks.Add(new FluidBlock(new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.1f, 0.1f, 0.1f))));
                 scene.Settings.Sort = sort;
                 scene.Settings.AdaptiveTimeStep = adaptive;

@@ -62,7 +62,10 @@ namespace Rill.Sph.Host.Validation
             }
             else
             {
-                settings = Water(method, s, 1f);
+                // As for Muller2003, viscosity only damps the sloshing that the settling of the free surface
+                // starts (at water's viscosity it lasts for seconds); 20 Pa s keeps the clock's viscous limit
+                // (10 ms) above its 5 ms cap.
+                settings = Water(method, s, 20f);
             }
             // The settled packing decides how much pressure Müller's force needs to carry the column,
             // so the run must be repeatable: the bitonic sort's order does not depend on timing.
@@ -208,7 +211,7 @@ namespace Rill.Sph.Host.Validation
         public static (double drift, double scale, bool reachedWall) Momentum(VulkanComputeDevice device, CaseSize size)
         {
             float half = size == CaseSize.Small ? 0.1f : 0.16f;
-            var blob = new FluidScene { Container = new Box(new Vector3(-0.6f), new Vector3(0.6f)), Jitter = 0.1f };
+            var blob = new FluidScene { Settings = FluidSettings.Seed2003(), Container = new Box(new Vector3(-0.6f), new Vector3(0.6f)), Jitter = 0.1f };
             blob.Settings.Gravity = Vector3.Zero;
             blob.Blocks.Add(new FluidBlock(new Box(new Vector3(-half), new Vector3(half))));
             var random = new Random(2);

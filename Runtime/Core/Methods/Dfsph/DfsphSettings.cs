@@ -25,8 +25,12 @@ namespace Rill.Sph.Core
         /// <summary>Run the divergence-free solve (Bender &amp; Koschier 2017, sec. 4.2); off saves work and costs stability.</summary>
         public bool DivergenceSolve = true;
 
-        /// <summary>Share of the last substep's pressure the constant-density solve starts from (0 = cold start, 1 = all of it).</summary>
-        public float WarmStart = 1f;
+        /// <summary>
+        /// Share of the last substep's pressure the constant-density solve starts from (0 = cold start, 1 = all of it).
+        /// All of it makes the warm start an integrator in the loop: a resting column bounces on the floor, its pressure
+        /// cycling between 0 and ten times hydrostatic; 3/4 lets it settle (Documentation~/methods.md, "Dfsph").
+        /// </summary>
+        public float WarmStart = 0.75f;
 
         public const int MaxIterationLimit = 1000;
 
