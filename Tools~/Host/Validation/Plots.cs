@@ -72,14 +72,17 @@ namespace Rill.Sph.Host.Validation
             Save(plot, path, "Inviscid block in a closed box: energy", "t (s)", "J", Alignment.LowerLeft);
         }
 
-        /// <summary>Cost against error, one point per setting, the Pareto front joined, reference points marked.</summary>
+        /// <summary>Cost against error, one point per setting and one series per group (method), the Pareto front of all joined, reference points marked.</summary>
         public static void SpeedAgainstError(string path, string title, string errorLabel,
-            IList<(double cost, double error, string label)> points, IList<(double cost, double error, string label)> references)
+            IList<(double cost, double error, string label, string group)> points, IList<(double cost, double error, string label)> references)
         {
             var plot = new Plot();
-            var all = plot.Add.ScatterPoints(points.Select(p => System.Math.Log10(p.cost)).ToArray(), points.Select(p => System.Math.Log10(p.error)).ToArray());
-            all.LegendText = "Rill settings";
-            var front = Pareto(points);
+            foreach (var group in points.GroupBy(p => p.group))
+            {
+                var series = plot.Add.ScatterPoints(group.Select(p => System.Math.Log10(p.cost)).ToArray(), group.Select(p => System.Math.Log10(p.error)).ToArray());
+                series.LegendText = group.Key;
+            }
+            var front = Pareto(points.Select(p => (p.cost, p.error, p.label)));
             var line = plot.Add.Scatter(front.Select(p => System.Math.Log10(p.cost)).ToArray(), front.Select(p => System.Math.Log10(p.error)).ToArray());
             line.LegendText = "Pareto front";
             foreach (var r in references)
