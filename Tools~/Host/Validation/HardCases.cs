@@ -34,9 +34,12 @@ namespace Rill.Sph.Host.Validation
 
         static readonly Box Tank = new Box(Vector3.Zero, new Vector3(0.3f, 0.3f, 0.3f));
 
+        // The hard cases are the seed's method's (Seed2003); the Dfsph rows of `validate` convert them.
+        static FluidScene InTank() => new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
+
         static FluidScene Block(Box block, Vector3 velocity = default)
         {
-            var scene = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
+            FluidScene scene = InTank();
             scene.Blocks.Add(new FluidBlock(block, velocity));
             return scene;
         }
@@ -60,21 +63,23 @@ namespace Rill.Sph.Host.Validation
             aboveLimit.Settings.TimeStep = (float)(1.5 * aboveLimit.Settings.StableTimeStep);
             yield return ("time step 1.5x the stability limit", aboveLimit, 0.3, fall);
 
-            var compressed = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
-            var lattice = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank, Jitter = 0.05f };
+            var compressed = InTank();
+            FluidScene lattice = InTank();
+            lattice.Jitter = 0.05f;
             lattice.Settings.ParticleSpacing = 0.5f * compressed.Settings.ParticleSpacing;
             lattice.Settings.SmoothingRadius = 0.5f * compressed.Settings.SmoothingRadius;
             lattice.Blocks.Add(new FluidBlock(Cube(0.1f, 0.2f)));
             compressed.Particles.AddRange(ParticleLattice.Fill(lattice));
             yield return ("block at half its rest spacing", compressed, 0.1, Math.Sqrt(7 * compressed.Settings.Stiffness) + fall);
 
-            var coincident = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
+            var coincident = InTank();
             foreach (FluidParticle p in ParticleLattice.Fill(Block(Cube(0.1f, 0.2f))))
                 for (int copy = 0; copy < 3; copy++)
                     coincident.Particles.Add(p);
             yield return ("coincident particles (3 per site)", coincident, 0.1, Math.Sqrt(2 * coincident.Settings.Stiffness) + fall);
 
-            var oneCell = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank, Seed = 4 };
+            FluidScene oneCell = InTank();
+            oneCell.Seed = 4;
             var random = new Random(4);
             var grid = new CellGrid(Tank, oneCell.Settings.SmoothingRadius);
             for (int i = 0; i < 400; i++)
@@ -89,11 +94,11 @@ namespace Rill.Sph.Host.Validation
             full.Jitter = 0;
             yield return ("block at rest touching the walls", full, 0.3, fall);
 
-            var single = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
+            var single = InTank();
             single.Particles.Add(new FluidParticle(new Vector3(0.15f, 0.2f, 0.15f), new Vector3(1, 0, 0)));
             yield return ("a single particle", single, 0.5, fall + 1);
 
-            var pair = new FluidScene { Settings = FluidSettings.Seed2003(), Container = Tank };
+            var pair = InTank();
             pair.Particles.Add(new FluidParticle(new Vector3(0.15f, 0.2f, 0.15f)));
             pair.Particles.Add(new FluidParticle(new Vector3(0.16f, 0.2f, 0.15f)));
             yield return ("two particles", pair, 0.5, fall + Math.Sqrt(pair.Settings.Stiffness));

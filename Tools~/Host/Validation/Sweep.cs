@@ -51,7 +51,7 @@ namespace Rill.Sph.Host.Validation
             foreach (var (method, across, deep, stiffness, courant) in settings)
             {
                 float s = 0.2f / across;
-                var scene = Cases.DamBreakScene(CaseSize.Small, s, method == PressureMethod.Muller2003 ? stiffness : 1000f, depthInSpacings: deep, method: method);
+                var scene = Cases.DamBreakScene(CaseSize.Small, s, stiffness, depthInSpacings: deep, method: method);
                 string label = $"{method}, a/s {across}" + (deep != 4 ? $" x {deep} deep" : "");
                 if (method == PressureMethod.Muller2003)
                 {
