@@ -34,6 +34,7 @@ namespace Rill.Sph
         {
             scene.ThrowIfInvalid();
             RequireBurstMethod(scene.Settings);
+            RequireNoColliders(scene);
             Container = scene.Container;
             settings = scene.Settings.Clone();
 
@@ -316,6 +317,17 @@ namespace Rill.Sph
 
         // The jobs mirror the Muller2003 and Dfsph kernels; Wcsph has none here (yet). A FluidSettingsException, so
         // that FluidSimulator names the parameter in the inspector as it does for any invalid setting.
+        // Colliders are GPU-only for now: a scene with them must not run here as if they were not there.
+        static void RequireNoColliders(FluidScene scene)
+        {
+            if (scene.Colliders.Count > 0)
+                throw new FluidSettingsException(new[]
+                {
+                    new SettingsProblem(nameof(FluidScene.Colliders), $"{scene.Colliders.Count} colliders",
+                        "none on the Burst solver; colliders run on the Compute Shaders backend only"),
+                });
+        }
+
         static void RequireBurstMethod(FluidSettings s)
         {
             if (s.Method != PressureMethod.Muller2003 && s.Method != PressureMethod.Dfsph)

@@ -28,6 +28,7 @@ namespace Rill.Sph.Core
         public static Double3 operator /(Double3 a, double s) => new Double3(a.X / s, a.Y / s, a.Z / s);
 
         public static double Dot(Double3 a, Double3 b) => a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+        public static Double3 Cross(Double3 a, Double3 b) => new Double3(a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X);
         public double Length => Math.Sqrt(Dot(this, this));
         public double this[int axis] => axis == 0 ? X : axis == 1 ? Y : Z;
 

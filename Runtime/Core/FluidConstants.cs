@@ -52,9 +52,9 @@ namespace Rill.Sph.Core
         public float KinematicViscosity;
         public float WallOffset;
         public float WallContactReach;
-        public float Padding0;
+        public uint ColliderCount;
 
-        public static FluidConstants Create(FluidSettings settings, Box container, CellGrid grid, int particleCount)
+        public static FluidConstants Create(FluidSettings settings, Box container, CellGrid grid, int particleCount, int colliderCount = 0)
         {
             var kernels = new SmoothingKernels(settings.SmoothingRadius);
             var spline = new CubicSpline(settings.SmoothingRadius);
@@ -94,6 +94,7 @@ namespace Rill.Sph.Core
                 KinematicViscosity = settings.Viscosity / settings.RestDensity,
                 WallOffset = (float)ContainerWalls.WallOffset(settings.ParticleSpacing, settings.SmoothingRadius),
                 WallContactReach = (float)ContainerWalls.ContactReach(settings.ParticleSpacing),
+                ColliderCount = (uint)colliderCount,
             };
         }
     }

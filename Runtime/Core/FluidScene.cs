@@ -32,13 +32,15 @@ namespace Rill.Sph.Core
         }
     }
 
-    /// <summary>Everything a run starts from: the container, the fluid in it and the settings.</summary>
+    /// <summary>Everything a run starts from: the container, the fluid in it, the colliders and the settings.</summary>
     [Serializable]
     public sealed class FluidScene
     {
         public Box Container = new Box(Vector3.Zero, Vector3.One);
         public List<FluidBlock> Blocks = new List<FluidBlock>();
         public List<FluidParticle> Particles = new List<FluidParticle>();
+        /// <summary>Solid shapes in the fluid (FluidCollider); the blocks' lattice leaves out the points inside them.</summary>
+        public List<FluidCollider> Colliders = new List<FluidCollider>();
 
         /// <summary>Random offset of each lattice point, as a share of the spacing on each axis (0..0.5).</summary>
         public float Jitter = 0.05f;
@@ -85,8 +87,18 @@ namespace Rill.Sph.Core
                     problems.Add(new SettingsProblem(name, p.Position.ToString(), $"inside the container {Container}"));
             }
 
+            if (Colliders.Count > FluidCollider.MaxColliders)
+                problems.Add(new SettingsProblem("Colliders", Colliders.Count.ToString(), $"at most {FluidCollider.MaxColliders} colliders"));
+            for (int i = 0; i < Colliders.Count; i++)
+                Colliders[i].Validate($"Colliders[{i}]", problems);
+
             if (problems.Count > 0)
                 return problems;
+
+            for (int i = 0; i < Particles.Count; i++)
+                foreach (FluidCollider c in Colliders)
+                    if (c.SignedDistance(new Double3(Particles[i].Position)).Distance < 0)
+                        problems.Add(new SettingsProblem($"Particles[{i}]", Particles[i].Position.ToString(), $"outside every collider (it is inside a {c.Shape} at {c.Center})"));
 
             long count = ParticleLattice.Count(this);
             if (count == 0)
@@ -105,6 +117,7 @@ namespace Rill.Sph.Core
             Container = Container,
             Blocks = new List<FluidBlock>(Blocks),
             Particles = new List<FluidParticle>(Particles),
+            Colliders = new List<FluidCollider>(Colliders),
             Jitter = Jitter,
             Seed = Seed,
             Settings = Settings.Clone(),

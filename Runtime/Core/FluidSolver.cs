@@ -25,6 +25,9 @@ namespace Rill.Sph.Core
         double fixedStepTime;
         SpatialSort spatialSort;
         FluidSettings settings;
+        int colliderCount;
+        Vector4[] colliderRecords = new Vector4[0];
+        readonly List<SettingsProblem> colliderProblems = new List<SettingsProblem>();
         CellGrid grid;
         bool disposed;
 
@@ -57,7 +60,8 @@ namespace Rill.Sph.Core
                 {
                     Densities = Create(ComputeBufferKind.Structured, n, sizeof(float)),
                     Forces = Create(ComputeBufferKind.Structured, n, Float4),
-                    Penetrations = Create(ComputeBufferKind.Structured, 2, sizeof(uint)),
+                    Penetrations = Create(ComputeBufferKind.Structured, 4, sizeof(uint)),
+                    Colliders = Create(ComputeBufferKind.Structured, scene.Colliders.Count * ColliderRecord.Float4s, Float4),
                 };
                 context.Integrator = new Integrator(context);
 
@@ -73,6 +77,7 @@ namespace Rill.Sph.Core
                 Positions.SetData(positions);
                 Velocities.SetData(velocities);
                 Ids.SetData(ids);
+                UploadColliders(scene.Colliders);
 
                 WriteConstants();
                 CreateMethod();
@@ -114,6 +119,49 @@ namespace Rill.Sph.Core
         /// <summary>Force density of the forces the method computed in the last substep (N/m^3), gravity excluded.</summary>
         public IComputeBuffer Forces => context.Forces;
         public IComputeBuffer CellStarts => spatialSort.CellStarts;
+
+        /// <summary>How many colliders the solver holds (SetColliders).</summary>
+        public int ColliderCount => colliderCount;
+
+        /// <summary>
+        /// Replaces the colliders, e.g. each frame from the scene's transforms; the fluid sees them from the next
+        /// substep on. Moving ones are carried along by their velocity substep by substep until replaced again.
+        /// </summary>
+        public void SetColliders(IReadOnlyList<FluidCollider> colliders)
+        {
+            ThrowIfDisposed();
+            // Called every frame: nothing is allocated unless a collider is refused.
+            colliderProblems.Clear();
+            if (colliders.Count > FluidCollider.MaxColliders)
+                colliderProblems.Add(new SettingsProblem("colliders", colliders.Count.ToString(), $"at most {FluidCollider.MaxColliders}"));
+            for (int i = 0; i < colliders.Count; i++)
+                if (!colliders[i].IsValid)
+                    colliders[i].Validate($"colliders[{i}]", colliderProblems);
+            if (colliderProblems.Count > 0)
+                throw new FluidSettingsException(colliderProblems.ToArray());
+
+            if (colliders.Count * ColliderRecord.Float4s > context.Colliders.Count)
+            {
+                owned.Remove(context.Colliders);
+                context.Colliders.Dispose();
+                context.Colliders = Create(ComputeBufferKind.Structured, colliders.Count * ColliderRecord.Float4s, Float4);
+                Bind();
+            }
+            UploadColliders(colliders);
+            WriteConstants();
+        }
+
+        /// <summary>The colliders where the GPU has carried them by now.</summary>
+        public FluidCollider[] ReadColliders()
+        {
+            ThrowIfDisposed();
+            var records = new Vector4[context.Colliders.Count];
+            context.Colliders.GetData(records);
+            var colliders = new FluidCollider[colliderCount];
+            for (int i = 0; i < colliderCount; i++)
+                colliders[i] = ColliderRecord.Read(records, i).ToCollider();
+            return colliders;
+        }
 
         /// <summary>Bytes of GPU memory this solver holds: per-particle buffers, and the tables that scale with the grid.</summary>
         public (long particles, long cellTable) MemoryBytes
@@ -185,6 +233,17 @@ namespace Rill.Sph.Core
                 var count = new uint[2];
                 context.Penetrations.GetData(count);
                 return (count[0], count[1]);
+            }
+        }
+
+        /// <summary>The part of ClampCatches that the clamp found inside colliders, fluid body and spray apart.</summary>
+        public (long penetrations, long sprayContacts) ColliderCatches
+        {
+            get
+            {
+                var count = new uint[4];
+                context.Penetrations.GetData(count);
+                return (count[2], count[3]);
             }
         }
 
@@ -261,7 +320,22 @@ namespace Rill.Sph.Core
         }
 
         void WriteConstants()
-            => particles.Constants.SetData(new[] { FluidConstants.Create(settings, Container, grid, ParticleCount) });
+            => particles.Constants.SetData(new[] { FluidConstants.Create(settings, Container, grid, ParticleCount, colliderCount) });
+
+        void UploadColliders(IReadOnlyList<FluidCollider> colliders)
+        {
+            colliderCount = colliders.Count;
+            context.CollidersMove = false;
+            if (colliderCount == 0) return;
+            if (colliderRecords.Length != context.Colliders.Count)
+                colliderRecords = new Vector4[context.Colliders.Count];
+            for (int i = 0; i < colliderCount; i++)
+            {
+                ColliderRecord.From(colliders[i]).Write(colliderRecords, i);
+                context.CollidersMove |= colliders[i].Moves;
+            }
+            context.Colliders.SetData(colliderRecords);
+        }
 
         void CreateMethod()
         {

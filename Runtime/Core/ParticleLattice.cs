@@ -7,16 +7,28 @@ namespace Rill.Sph.Core
     /// <summary>
     /// Fills a scene's blocks on a cubic lattice: points at Min + (i + 1/2) spacing, each moved
     /// by a seeded random offset of up to Jitter spacings per axis, then the hand-placed particles.
+    /// A point closer than half a spacing to a collider, or inside one, is left out: the collider
+    /// takes that volume, as a wall takes the half spacing before its first layer.
     /// </summary>
     public static class ParticleLattice
     {
         public static long Count(FluidScene scene)
         {
             long count = scene.Particles.Count;
+            float s = scene.Settings.ParticleSpacing;
             foreach (FluidBlock block in scene.Blocks)
             {
-                Vector3 n = PointsPerAxis(block.Bounds, scene.Settings.ParticleSpacing);
-                count += (long)n.X * (long)n.Y * (long)n.Z;
+                Vector3 n = PointsPerAxis(block.Bounds, s);
+                if (scene.Colliders.Count == 0)
+                {
+                    count += (long)n.X * (long)n.Y * (long)n.Z;
+                    continue;
+                }
+                for (int z = 0; z < (int)n.Z; z++)
+                for (int y = 0; y < (int)n.Y; y++)
+                for (int x = 0; x < (int)n.X; x++)
+                    if (!Covered(scene, LatticePoint(block, s, x, y, z)))
+                        count++;
             }
             return count;
         }
@@ -34,12 +46,25 @@ namespace Rill.Sph.Core
                 for (int x = 0; x < (int)n.X; x++)
                 {
                     var jitter = new Vector3(random.NextSigned(), random.NextSigned(), random.NextSigned()) * (scene.Jitter * s);
-                    var p = block.Bounds.Min + (new Vector3(x, y, z) + new Vector3(0.5f)) * s + jitter;
+                    Vector3 point = LatticePoint(block, s, x, y, z);
+                    if (Covered(scene, point)) continue;
+                    var p = point + jitter;
                     particles.Add(new FluidParticle(Vector3.Clamp(p, block.Bounds.Min, block.Bounds.Max), block.Velocity));
                 }
             }
             particles.AddRange(scene.Particles);
             return particles;
+        }
+
+        static Vector3 LatticePoint(FluidBlock block, float spacing, int x, int y, int z)
+            => block.Bounds.Min + (new Vector3(x, y, z) + new Vector3(0.5f)) * spacing;
+
+        static bool Covered(FluidScene scene, Vector3 point)
+        {
+            foreach (FluidCollider c in scene.Colliders)
+                if (c.SignedDistance(new Double3(point)).Distance < 0.5 * scene.Settings.ParticleSpacing)
+                    return true;
+            return false;
         }
 
         // The small tolerance lets a block of exactly k spacings hold k points despite rounding.

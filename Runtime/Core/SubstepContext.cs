@@ -29,10 +29,17 @@ namespace Rill.Sph.Core
         /// <summary>Force density f of the forces the method computed (N/m^3), gravity excluded: the integrator uses a = f / rho + g.</summary>
         public IComputeBuffer Forces { get; internal set; }
 
-        /// <summary>Since the start: [0] particles of the fluid body the safety clamp caught, [1] spray particles it caught.</summary>
+        /// <summary>Since the start: [0] particles of the fluid body the safety clamp caught, [1] spray particles it caught; [2], [3] the part of each it found inside colliders.</summary>
         public IComputeBuffer Penetrations { get; internal set; }
 
         public IComputeBuffer CellStarts { get; internal set; }
+
+        /// <summary>The colliders (ColliderRecord), ColliderCount of them; a buffer of one record when there are none.</summary>
+        public IComputeBuffer Colliders { get; internal set; }
+
+        /// <summary>True when a collider has a velocity: the integrator then carries the colliders along each substep.</summary>
+        public bool CollidersMove { get; internal set; }
+
         public StepClock Clock { get; internal set; }
         public Integrator Integrator { get; internal set; }
 
@@ -59,5 +66,8 @@ namespace Rill.Sph.Core
             shader.SetBuffer(kernel, "CellStarts", CellStarts);
             shader.SetBuffer(kernel, "SortedPositions", Particles.SortedPositions);
         }
+
+        /// <summary>Binds what a kernel with Boundaries/Colliders.hlsl reads besides the constants.</summary>
+        public void BindColliders(IComputeShader shader, int kernel) => shader.SetBuffer(kernel, "Colliders", Colliders);
     }
 }

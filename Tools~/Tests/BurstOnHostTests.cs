@@ -99,6 +99,7 @@ namespace Rill.Sph.Tests.Host
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DENSITY_SOLVE", DfsphDefines.DensitySolve)]
         [TestCase("Runtime/Shaders/Time/Integrate.compute", "SPRAY_DENSITY", IntegrateJob.SprayDensity)]
         [TestCase("Runtime/Shaders/Boundaries/ContainerWalls.hlsl", "CONTACT_VOLUME", SphMath.ContactVolume)]
+        [TestCase("Runtime/Shaders/Boundaries/Colliders.hlsl", "MAX_COLLIDERS", FluidCollider.MaxColliders)]
         public void TheJobsConstantsAreTheShadersDefines(string shader, string define, float value)
         {
             string source = File.ReadAllText(Path.Combine(PackageRoot.Path, shader));

@@ -36,6 +36,16 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
+        // The block with a still sphere in it and a tilted box sliding and turning through its side.
+        static FluidScene WithColliders(PressureMethod method)
+        {
+            FluidScene scene = Block(method);
+            scene.Colliders.Add(FluidCollider.Sphere(new Vector3(0.06f, 0.05f, 0.06f), 0.025f));
+            scene.Colliders.Add(FluidCollider.Box(new Vector3(0.125f, 0.06f, 0.06f), new Vector3(0.01f, 0.04f, 0.03f),
+                Quaternion.CreateFromYawPitchRoll(0.3f, 0.2f, 0.1f)).Moving(new Vector3(-0.4f, 0.1f, 0), new Vector3(0, 3, 1)));
+            return scene;
+        }
+
         static ReferenceParticles Reference(FluidScene scene) => scene.Settings.Method == PressureMethod.Dfsph
             ? new DfsphReference(scene) : (ReferenceParticles)new WcsphReference(scene);
 
@@ -47,12 +57,27 @@ namespace Rill.Sph.Tests.Host
         public void TheContactLayerMatchesTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method) =>
             MatchesTheReference(AgainstTheFaces(method));
 
-        static void MatchesTheReference(FluidScene scene)
+        [Test]
+        public void CollidersMatchTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method)
+        {
+            FluidScene scene = WithColliders(method);
+            MatchesTheReference(scene, out FluidCollider[] moved, out ReferenceParticles reference);
+            for (int k = 0; k < moved.Length; k++)
+            {
+                Assert.That((new Double3(moved[k].Center) - new Double3(reference.Colliders[k].Center)).Length, Is.LessThan(1e-6), $"centre of collider {k}");
+                Assert.That(Quaternion.Dot(moved[k].Rotation, reference.Colliders[k].Rotation), Is.GreaterThan(1 - 1e-6), $"rotation of collider {k}");
+            }
+            Assert.That(moved[1].Center, Is.Not.EqualTo(scene.Colliders[1].Center), "the moving box moved");
+        }
+
+        static void MatchesTheReference(FluidScene scene) => MatchesTheReference(scene, out _, out _);
+
+        static void MatchesTheReference(FluidScene scene, out FluidCollider[] colliders, out ReferenceParticles reference)
         {
             PressureMethod method = scene.Settings.Method;
             NeighbourSort sort = scene.Settings.Sort;
             using var solver = new FluidSolver(Gpu.Device, scene);
-            ReferenceParticles reference = Reference(scene);
+            reference = Reference(scene);
             for (int step = 0; step < 2; step++)
             {
                 solver.Step();
@@ -65,6 +90,7 @@ namespace Rill.Sph.Tests.Host
                 }
             }
             TestScenes.AssertMatchesTheReference(solver.ReadState(), reference, $"{method} {sort}");
+            colliders = solver.ReadColliders();
         }
 
         [Test]

@@ -52,33 +52,10 @@ namespace Rill.Sph.Core
         /// </summary>
         public static (double VolumeFraction, Double3 Gradient) Sample(Double3 x, Box box, double h, double offset, double contactReach = 0)
         {
-            double outside = 1, contact = 0;
-            Double3 outsideGradient = Double3.Zero, contactGradient = Double3.Zero;
-            AddWall(x.X - box.Min.X, new Double3(1, 0, 0));
-            AddWall(box.Max.X - x.X, new Double3(-1, 0, 0));
-            AddWall(x.Y - box.Min.Y, new Double3(0, 1, 0));
-            AddWall(box.Max.Y - x.Y, new Double3(0, -1, 0));
-            AddWall(x.Z - box.Min.Z, new Double3(0, 0, 1));
-            AddWall(box.Max.Z - x.Z, new Double3(0, 0, -1));
-            return (1 - outside + contact, contactGradient - outsideGradient);
-
-            void AddWall(double distance, Double3 inwardNormal)
-            {
-                distance = Math.Max(distance, 0);
-                double u = contactReach > 0 ? 1 - distance / contactReach : 0;
-                if (u > 0)
-                {
-                    contact += ContactVolume * u * u * u;
-                    contactGradient += -3 * ContactVolume * u * u / contactReach * inwardNormal;
-                }
-
-                double s = Clamp01((distance + offset) / h);
-                if (s >= 1) return;
-                double volume = VolumeFraction(s);
-                Double3 volumeGradient = -PlaneIntegral(s) / h * inwardNormal;
-                outsideGradient = (1 - volume) * outsideGradient - outside * volumeGradient;
-                outside *= 1 - volume;
-            }
+            var sum = new BoundarySum(h, offset, contactReach);
+            sum.AddContainer(x, box);
+            BoundarySample b = sum.Result;
+            return (b.VolumeFraction, b.Gradient);
         }
 
         /// <summary>

@@ -14,6 +14,8 @@ namespace Rill.Sph.Core
         protected readonly FluidSettings Settings;
         protected readonly CubicSpline Kernel;
         protected readonly Box Container;
+        /// <summary>The scene's colliders, carried along by their velocities step by step.</summary>
+        public readonly FluidCollider[] Colliders;
         protected readonly double H, Mass, Volume, RestDensity;
         /// <summary>ContainerWalls.WallOffset of the spacing and h, rounded to float as the GPU gets it.</summary>
         protected readonly double WallOffset;
@@ -34,6 +36,7 @@ namespace Rill.Sph.Core
             scene.ThrowIfInvalid();
             Settings = scene.Settings.Clone();
             Container = scene.Container;
+            Colliders = scene.Colliders.ToArray();
             H = Settings.SmoothingRadius;
             Kernel = new CubicSpline(H);
             WallOffset = (float)ContainerWalls.WallOffset(Settings.ParticleSpacing, H);
@@ -158,23 +161,30 @@ namespace Rill.Sph.Core
             return dt;
         }
 
+        /// <summary>The container's and the colliders' share of particle i's sums (Boundaries.Sample).</summary>
+        protected BoundarySample SampleBoundaries(int i) => Boundaries.Sample(Positions[i], Container, Colliders, H, WallOffset, WallContactReach);
+
         /// <summary>
-        /// x += dt v, then the safety net: a coordinate outside the box is put back on the face and its
-        /// outward velocity reflected with Restitution; each particle so caught is a penetration.
+        /// x += dt v, then the safety net: a particle inside a collider is put back on its surface, a coordinate
+        /// outside the box back on the face, the velocity into each reflected with Restitution; each particle so
+        /// caught is a penetration. Then the colliders move by dt.
         /// </summary>
         protected void Move(double dt)
         {
             for (int i = 0; i < Count; i++)
             {
                 Double3 x = Positions[i] + dt * Velocities[i], v = Velocities[i];
+                bool caught = Boundaries.Collide(ref x, ref v, Colliders, Settings.Restitution);
                 double x0 = x.X, x1 = x.Y, x2 = x.Z, v0 = v.X, v1 = v.Y, v2 = v.Z;
-                bool caught = Clamp(ref x0, ref v0, Container.Min.X, Container.Max.X);
+                caught |= Clamp(ref x0, ref v0, Container.Min.X, Container.Max.X);
                 caught |= Clamp(ref x1, ref v1, Container.Min.Y, Container.Max.Y);
                 caught |= Clamp(ref x2, ref v2, Container.Min.Z, Container.Max.Z);
                 if (caught) Penetrations++;
                 Positions[i] = new Double3(x0, x1, x2);
                 Velocities[i] = new Double3(v0, v1, v2);
             }
+            for (int k = 0; k < Colliders.Length; k++)
+                Colliders[k] = Colliders[k].Advanced(dt);
         }
 
         bool Clamp(ref double x, ref double v, double lo, double hi)

@@ -1,14 +1,15 @@
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// Shaders/Time/Integrate.compute: moves the particles, clamps them into the box as a safety net and
-    /// counts every particle the clamp catches, and writes the state back for the next sort.
+    /// Shaders/Time/Integrate.compute: moves the particles, clamps them out of the colliders and into the box
+    /// as a safety net and counts every particle the clamp catches, writes the state back for the next sort,
+    /// and carries moving colliders along by the same dt.
     /// </summary>
     public sealed class Integrator
     {
         readonly SubstepContext context;
         readonly IComputeShader shader;
-        readonly int fixedKernel, adaptiveKernel, advectKernel;
+        readonly int fixedKernel, adaptiveKernel, advectKernel, moveKernel, moveAdaptiveKernel;
 
         public Integrator(SubstepContext context)
         {
@@ -17,14 +18,17 @@ namespace Rill.Sph.Core
             fixedKernel = shader.FindKernel("Integrate");
             adaptiveKernel = shader.FindKernel("IntegrateAdaptive");
             advectKernel = shader.FindKernel("Advect");
+            moveKernel = shader.FindKernel("MoveColliders");
+            moveAdaptiveKernel = shader.FindKernel("MoveCollidersAdaptive");
         }
 
         public void Bind(StepClock clock)
         {
             ParticleBuffers p = context.Particles;
             shader.SetConstantBuffer("FluidConstants", p.Constants);
-            foreach (int kernel in new[] { fixedKernel, adaptiveKernel, advectKernel })
+            foreach (int kernel in new[] { fixedKernel, adaptiveKernel, advectKernel, moveKernel, moveAdaptiveKernel })
             {
+                context.BindColliders(shader, kernel);
                 shader.SetBuffer(kernel, "SortedPositions", p.SortedPositions);
                 shader.SetBuffer(kernel, "SortedVelocities", p.SortedVelocities);
                 shader.SetBuffer(kernel, "SortedIds", p.SortedIds);
@@ -40,12 +44,20 @@ namespace Rill.Sph.Core
         }
 
         /// <summary>Symplectic Euler with a = f / rho + g, by TimeStep.</summary>
-        public void IntegrateFixed() => shader.Dispatch(fixedKernel, context.Groups(shader, fixedKernel), 1, 1);
+        public void IntegrateFixed() => Move(fixedKernel, moveKernel);
 
         /// <summary>Symplectic Euler with a = f / rho + g, by the dt on the clock.</summary>
-        public void IntegrateClocked() => shader.Dispatch(adaptiveKernel, context.Groups(shader, adaptiveKernel), 1, 1);
+        public void IntegrateClocked() => Move(adaptiveKernel, moveAdaptiveKernel);
 
         /// <summary>x += dt v by the dt on the clock, for methods that set v themselves.</summary>
-        public void Advect() => shader.Dispatch(advectKernel, context.Groups(shader, advectKernel), 1, 1);
+        public void Advect() => Move(advectKernel, moveAdaptiveKernel);
+
+        // Still colliders cost no pass.
+        void Move(int particleKernel, int colliderKernel)
+        {
+            shader.Dispatch(particleKernel, context.Groups(shader, particleKernel), 1, 1);
+            if (context.CollidersMove)
+                shader.Dispatch(colliderKernel, SubstepContext.GroupsFor(FluidCollider.MaxColliders, shader, colliderKernel), 1, 1);
+        }
     }
 }

@@ -48,7 +48,7 @@ cbuffer FluidConstants
     float KinematicViscosity;   // nu = mu / rho0
     float WallOffset;           // how far the walls' kernel integrals sit behind the faces (ContainerWalls.WallOffset)
     float WallContactReach;     // how far from a face the walls' contact layer reaches (ContainerWalls.ContactReach)
-    float Padding0;             // keeps the block a multiple of 16 bytes
+    uint  ColliderCount;        // colliders in the Colliders buffer (Boundaries/Colliders.hlsl)
 };
 
 #endif

@@ -27,8 +27,9 @@ namespace Rill.Sph.Core
         /// <summary>Half of each Jacobi correction of the constant-density solve (RELAXATION of Dfsph.compute).</summary>
         public const double Relaxation = 0.5;
 
-        // Per step: rho~_i, F_i = 1 / D_i, the walls' G_b(i), the corrections c_i and the non-pressure accelerations.
-        readonly double[] volumes, factors, corrections;
+        // Per step: rho~_i, F_i = 1 / D_i, the boundaries' G_b(i) and sum_b v_b . G_b(i), the corrections c_i and the
+        // non-pressure accelerations.
+        readonly double[] volumes, factors, corrections, wallFluxes;
         readonly Double3[] wallGradients, accelerations;
         Neighbour[][] rows;
 
@@ -40,6 +41,7 @@ namespace Rill.Sph.Core
             volumes = new double[Count];
             factors = new double[Count];
             corrections = new double[Count];
+            wallFluxes = new double[Count];
             wallGradients = new Double3[Count];
             accelerations = new Double3[Count];
         }
@@ -92,9 +94,11 @@ namespace Rill.Sph.Core
             rows = FindNeighbours();
             for (int i = 0; i < Count; i++)
             {
-                var (wallVolume, wallGradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset, WallContactReach);
+                BoundarySample wall = SampleBoundaries(i);
+                Double3 wallGradient = wall.Gradient;
                 wallGradients[i] = wallGradient;
-                volumes[i] = Volume * KernelSum(rows[i]) + wallVolume;
+                wallFluxes[i] = wall.Flux;
+                volumes[i] = Volume * KernelSum(rows[i]) + wall.VolumeFraction;
                 Densities[i] = RestDensity * volumes[i];
 
                 Double3 g = wallGradient;
@@ -157,7 +161,7 @@ namespace Rill.Sph.Core
             }
         }
 
-        // The compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b (v_b = 0), the
+        // The compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b, the
         // residual r_i (compression only: a free surface may expand) and the next c_i. Divergence: c_i = r_i F_i.
         // Density: c_i = Relaxation (rho~*_i - target_i) F_i / dt^2 of either sign, target_i = max(1, rho~_i - 0.1), but not below -kappa_i, so that the
         // pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
@@ -167,7 +171,7 @@ namespace Rill.Sph.Core
             double sum = 0;
             for (int i = 0; i < Count; i++)
             {
-                double rate = Double3.Dot(Velocities[i], wallGradients[i]);
+                double rate = Double3.Dot(Velocities[i], wallGradients[i]) - wallFluxes[i];
                 foreach (Neighbour n in rows[i])
                     rate += Volume * Double3.Dot(Velocities[i] - Velocities[n.J], n.Gradient);
                 if (divergence)

@@ -75,6 +75,7 @@ namespace Rill.Sph.Core
             foreach (int kernel in kernels)
             {
                 Context.BindNeighbourPass(shader, kernel);
+                Context.BindColliders(shader, kernel);
                 shader.SetBuffer(kernel, "SortedVelocities", p.SortedVelocities);
                 shader.SetBuffer(kernel, "Densities", Context.Densities);
                 shader.SetBuffer(kernel, "Factors", factors);

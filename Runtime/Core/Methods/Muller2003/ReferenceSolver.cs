@@ -12,6 +12,7 @@ namespace Rill.Sph.Core
         readonly FluidSettings settings;
         readonly SmoothingKernels kernels;
         readonly Box container;
+        readonly FluidCollider[] colliders;
         readonly double mass, dt;
         readonly Double3 gravity;
 
@@ -28,6 +29,7 @@ namespace Rill.Sph.Core
                 throw new ArgumentException($"ReferenceSolver is the Muller2003 oracle; the scene's method is {scene.Settings.Method}", nameof(scene));
             settings = scene.Settings.Clone();
             container = scene.Container;
+            colliders = scene.Colliders.ToArray();
             kernels = new SmoothingKernels(settings.SmoothingRadius);
             mass = settings.ParticleMass;
             dt = settings.TimeStep;
@@ -95,7 +97,7 @@ namespace Rill.Sph.Core
             }
         }
 
-        // Eq. 8 with symplectic Euler, then the box collision.
+        // Eq. 8 with symplectic Euler, then the collisions with the colliders and the box; the colliders move by dt.
         void Integrate()
         {
             for (int i = 0; i < Count; i++)
@@ -103,6 +105,7 @@ namespace Rill.Sph.Core
                 Double3 a = Forces[i] / Densities[i] + gravity;
                 Double3 v = Velocities[i] + a * dt;
                 Double3 x = Positions[i] + v * dt;
+                Boundaries.Collide(ref x, ref v, colliders, settings.Restitution);
                 double x0 = x.X, x1 = x.Y, x2 = x.Z, v0 = v.X, v1 = v.Y, v2 = v.Z;
                 Collide(ref x0, ref v0, container.Min.X, container.Max.X);
                 Collide(ref x1, ref v1, container.Min.Y, container.Max.Y);
@@ -110,6 +113,8 @@ namespace Rill.Sph.Core
                 Positions[i] = new Double3(x0, x1, x2);
                 Velocities[i] = new Double3(v0, v1, v2);
             }
+            for (int k = 0; k < colliders.Length; k++)
+                colliders[k] = colliders[k].Advanced(dt);
         }
 
         void Collide(ref double x, ref double v, double lo, double hi)

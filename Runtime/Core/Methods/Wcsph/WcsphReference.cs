@@ -25,9 +25,9 @@ namespace Rill.Sph.Core
             var walls = new Double3[Count];
             for (int i = 0; i < Count; i++)
             {
-                var (volume, gradient) = ContainerWalls.Sample(Positions[i], Container, H, WallOffset, WallContactReach);
-                walls[i] = gradient;
-                Densities[i] = Mass * KernelSum(rows[i]) + RestDensity * volume;
+                BoundarySample wall = SampleBoundaries(i);
+                walls[i] = wall.Gradient;
+                Densities[i] = Mass * KernelSum(rows[i]) + RestDensity * wall.VolumeFraction;
                 Pressures[i] = TaitPressure(Densities[i]);
             }
 

@@ -37,6 +37,7 @@ namespace Rill.Sph.Core
             foreach (int kernel in new[] { densityKernel, pressureKernel, viscousKernel })
             {
                 Context.BindNeighbourPass(shader, kernel);
+                Context.BindColliders(shader, kernel);
                 shader.SetBuffer(kernel, "SortedVelocities", p.SortedVelocities);
                 shader.SetBuffer(kernel, "Densities", Context.Densities);
                 shader.SetBuffer(kernel, "Pressures", pressures);

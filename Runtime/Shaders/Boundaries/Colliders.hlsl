@@ -1,0 +1,152 @@
+#ifndef RILL_COLLIDERS_INCLUDED
+#define RILL_COLLIDERS_INCLUDED
+
+#include "ContainerWalls.hlsl"
+
+// Colliders: solid shapes in the fluid, each a boundary of the same model as the container's
+// walls. Near its surface a collider is taken as the half-space behind its tangent plane, so its
+// share of a particle's density is Gamma(phi / h) of the signed distance phi, and its gradient is
+// Gamma'(phi) grad phi: exact for a plane, and the derivative of what the density counts for any
+// shape (Koschier & Bender 2017, "Density maps for improved SPH boundary handling", SCA, use the
+// exact volume instead; Documentation~/colliders.md). Rill.Sph.Core.FluidCollider is the twin.
+
+#define COLLIDER_SPHERE 0
+#define COLLIDER_BOX 1
+#define COLLIDER_CAPSULE 2
+
+// FluidCollider.MaxColliders. The loops over colliders run to this constant and leave by a break:
+// bounded by ColliderCount itself, the Khronos layer's GPU-assisted validation rewrote them into
+// SPIR-V that lavapipe refused ("Invalid back or cross-edge in the CFG").
+#define MAX_COLLIDERS 64
+
+struct Collider
+{
+    float3 center;
+    uint shape;
+    float4 rotation;            // unit quaternion (x, y, z, w) from the collider's frame to the world
+    float3 extents;             // box: half sizes; sphere: (radius, 0, 0); capsule: (radius, half its axis along local y, 0)
+    float3 velocity;            // of the centre (m/s)
+    float3 angularVelocity;     // about the centre, world axes (rad/s)
+};
+
+// Each collider is COLLIDER_RECORD float4s (Rill.Sph.Core.ColliderRecord): (centre, shape),
+// rotation, (extents, 0), (velocity, 0), (angular velocity, 0).
+#define COLLIDER_RECORD 5
+
+#ifdef RILL_MOVES_COLLIDERS
+RWStructuredBuffer<float4> Colliders;
+#else
+StructuredBuffer<float4> Colliders;
+#endif
+
+Collider LoadCollider(uint k)
+{
+    uint at = COLLIDER_RECORD * k;
+    float4 centerAndShape = Colliders[at];
+    Collider c;
+    c.center = centerAndShape.xyz;
+    c.shape = (uint)centerAndShape.w;
+    c.rotation = Colliders[at + 1];
+    c.extents = Colliders[at + 2].xyz;
+    c.velocity = Colliders[at + 3].xyz;
+    c.angularVelocity = Colliders[at + 4].xyz;
+    return c;
+}
+
+float3 Rotate(float4 q, float3 v)
+{
+    float3 t = 2 * cross(q.xyz, v);
+    return v + q.w * t + cross(q.xyz, t);
+}
+
+float3 InverseRotate(float4 q, float3 v) { return Rotate(float4(-q.xyz, q.w), v); }
+
+float SignOf(float x) { return x < 0 ? -1.0 : 1.0; }
+
+// phi(x), negative inside, and grad phi, the unit normal out of the collider.
+float SignedDistance(Collider c, float3 x, out float3 normal)
+{
+    float3 p = InverseRotate(c.rotation, x - c.center);
+    float3 n;
+    float d;
+    if (c.shape == COLLIDER_BOX)
+    {
+        float3 q = abs(p) - c.extents;
+        float3 beyond = max(q, 0.0);
+        float reach = length(beyond);
+        if (reach > 0)
+        {
+            d = reach;
+            n = float3(SignOf(p.x), SignOf(p.y), SignOf(p.z)) * beyond / reach;
+        }
+        else
+        {
+            // Inside, the nearest face decides.
+            d = max(q.x, max(q.y, q.z));
+            if (q.x == d)
+                n = float3(SignOf(p.x), 0, 0);
+            else if (q.y == d)
+                n = float3(0, SignOf(p.y), 0);
+            else
+                n = float3(0, 0, SignOf(p.z));
+        }
+    }
+    else
+    {
+        // A sphere, or a capsule: the sphere swept along its axis.
+        float3 a = p;
+        if (c.shape == COLLIDER_CAPSULE)
+            a.y -= clamp(p.y, -c.extents.y, c.extents.y);
+        float r = length(a);
+        n = r > 0 ? a / r : float3(0, 1, 0);
+        d = r - c.extents.x;
+    }
+    normal = Rotate(c.rotation, n);
+    return d;
+}
+
+// The velocity of the collider's material at the point y.
+float3 SurfaceVelocity(Collider c, float3 y) { return c.velocity + cross(c.angularVelocity, y - c.center); }
+
+// The container and every collider, as one union (AddWall); a collider moves the fluid through
+// the flux, (v_i - v_b) . G_b in the compression rate.
+BoundarySample SampleBoundaries(float3 x)
+{
+    BoundarySum b = EmptyBoundarySum();
+    AddContainer(b, x);
+    for (uint k = 0; k < MAX_COLLIDERS; k++)
+    {
+        if (k >= ColliderCount) break;
+        Collider c = LoadCollider(k);
+        float3 normal;
+        float d = SignedDistance(c, x, normal);
+        if (d < SmoothingRadius)
+            AddWall(b, d, normal, SurfaceVelocity(c, x - max(d, 0.0) * normal));
+    }
+    return FinishBoundarySum(b);
+}
+
+// The safety net for colliders: a particle found inside one is put back on its surface and the
+// speed at which it moves into the surface, relative to the surface, is reflected with the
+// Restitution share kept. True if it had to.
+bool CollideWithColliders(inout float3 x, inout float3 v)
+{
+    bool caught = false;
+    for (uint k = 0; k < MAX_COLLIDERS; k++)
+    {
+        if (k >= ColliderCount) break;
+        Collider c = LoadCollider(k);
+        float3 normal;
+        float d = SignedDistance(c, x, normal);
+        if (d < 0)
+        {
+            x -= d * normal;
+            float vn = dot(v - SurfaceVelocity(c, x), normal);
+            if (vn < 0) v -= (1 + Restitution) * vn * normal;
+            caught = true;
+        }
+    }
+    return caught;
+}
+
+#endif
