@@ -17,6 +17,8 @@ namespace Rill.Sph.Core
         public long Penetrations;
         /// <summary>Spray particles (below 0.9 rho0) the clamp caught since the start: their collisions with the walls.</summary>
         public long SprayContacts;
+        /// <summary>The part of Penetrations and SprayContacts found inside colliders.</summary>
+        public long ColliderPenetrations, ColliderSprayContacts;
         public double MaxSpeed;
         public double KineticEnergy;
         public Double3 Momentum;
@@ -29,7 +31,8 @@ namespace Rill.Sph.Core
         public static FluidDiagnostics Measure(ParticleState state, FluidSettings settings, Box container)
         {
             double m = settings.ParticleMass;
-            var d = new FluidDiagnostics { Particles = state.Count, Penetrations = state.Penetrations, SprayContacts = state.SprayContacts };
+            var d = new FluidDiagnostics { Particles = state.Count, Penetrations = state.Penetrations, SprayContacts = state.SprayContacts,
+                ColliderPenetrations = state.ColliderPenetrations, ColliderSprayContacts = state.ColliderSprayContacts };
             double densityErrorSum = 0, compressionSum = 0, kinetic = 0, magnitudes = 0;
             Double3 momentum = Double3.Zero, moment = Double3.Zero;
             int finite = 0;

@@ -262,7 +262,12 @@ namespace Rill.Sph.Core
             method.ReadPressures(slots, settings);
 
             var (penetrations, contacts) = ClampCatches;
-            var state = new ParticleState(n) { Penetrations = penetrations, SprayContacts = contacts };
+            var (colliderPenetrations, colliderContacts) = ColliderCatches;
+            var state = new ParticleState(n)
+            {
+                Penetrations = penetrations, SprayContacts = contacts,
+                ColliderPenetrations = colliderPenetrations, ColliderSprayContacts = colliderContacts,
+            };
             for (int i = 0; i < n; i++)
             {
                 uint id = ids[i];

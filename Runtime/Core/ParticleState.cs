@@ -18,6 +18,8 @@ namespace Rill.Sph.Core
         public long Penetrations;
         /// <summary>Since the start: spray particles the clamp had caught, where it is their collision with the wall.</summary>
         public long SprayContacts;
+        /// <summary>The part of Penetrations and SprayContacts the clamp found inside colliders (FluidSolver.ColliderCatches).</summary>
+        public long ColliderPenetrations, ColliderSprayContacts;
 
         public ParticleState(int count)
         {

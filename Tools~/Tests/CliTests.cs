@@ -52,6 +52,10 @@ namespace Rill.Sph.Tests.Host
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.5, 0.5, 0.5] } ], \"settings\": { \"timeStep\": -1, \"stiffness\": 0 } }", "TimeStep = -1")]
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"blocks\": [ { \"min\": [0.5, 0.5, 0.5], \"max\": [1.5, 1, 1] } ] }", "Blocks[0] = ")]
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.5, 0.5, 0.5] } ], \"duration\": 0 }", "duration = 0")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"cone\", \"center\": [0.5, 0.5, 0.5] } ] }", "'colliders[0].shape' = 'cone'")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"sphere\", \"center\": [0.5, 0.5, 0.5], \"radius\": 0.1, \"halfSize\": [1, 1, 1] } ] }", "'colliders[0].halfSize' is not a field of a sphere")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"capsule\", \"center\": [0.5, 0.5, 0.5], \"radius\": -0.1, \"halfLength\": 0.2 } ] }", "Colliders[0].Radius = -0.1")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"box\", \"center\": [0.5, 0.5, 0.5] } ] }", "'colliders[0].halfSize' is required")]
         public void AnInvalidSceneExitsWithTwoAndNamesTheProblem(string json, string message)
         {
             var (code, _, stderr) = Rill("run", SceneFile(json), "--out", dir);
@@ -84,6 +88,18 @@ namespace Rill.Sph.Tests.Host
             var (code, _, stderr) = Rill(args);
             Assert.That(code, Is.EqualTo(2));
             Assert.That(stderr, Does.StartWith("rill: "));
+        }
+
+        [Test]
+        public void TheCollidersSampleRuns()
+        {
+            string scene = Path.Combine(PackageRoot.Path, "Samples~/Colliders/pour-on-colliders.json");
+            var (code, stdout, stderr) = Rill("run", scene, "--steps", "20", "--out", dir);
+            Assert.That(code, Is.EqualTo(0), stderr);
+            Assert.That(stdout, Does.Contain("NaN particles: 0"));
+            using var report = JsonDocument.Parse(File.ReadAllText(Path.Combine(dir, "report.json")));
+            JsonElement d = report.RootElement.GetProperty("diagnostics");
+            Assert.That(d.GetProperty("colliderPenetrations").GetInt64(), Is.Zero);
         }
 
         [Test]

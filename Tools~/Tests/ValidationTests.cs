@@ -130,6 +130,20 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
+        public void NoColliderCaseLeaksAtSmallSize()
+        {
+            foreach (var (name, scene, duration) in ColliderCases.All(CaseSize.Small))
+            {
+                ColliderCases.Outcome o = ColliderCases.Run(Gpu.Device, name, scene, duration);
+                TestContext.Progress.WriteLine($"{name}: {o.Particles} p., {o.Steps} steps, {o.ColliderPenetrations} pen. in colliders, " +
+                    $"{o.ColliderSprayContacts} spray, {o.WallPenetrations} at the walls, {o.MostInsideAtASample} inside at a sample, {o.WallSeconds:F1} s");
+                Assert.That(o.Final.NanCount, Is.Zero, name);
+                Assert.That(o.ColliderPenetrations, Is.Zero, name);
+                Assert.That(o.MostInsideAtASample, Is.Zero, name);
+            }
+        }
+
+        [Test]
         public void ParetoFrontKeepsOnlyUnbeatenPoints()
         {
             var front = Plots.Pareto(new[] { (1.0, 0.5, "a"), (2.0, 0.6, "b"), (3.0, 0.1, "c"), (0.5, 0.9, "d") });

@@ -146,7 +146,8 @@ namespace Rill.Sph.Host.Cli
                              $"max speed {d.MaxSpeed:0.###} m/s, kinetic energy {d.KineticEnergy:0.####} J, " +
                              $"centre of mass ({d.CenterOfMass.X:0.###}, {d.CenterOfMass.Y:0.###}, {d.CenterOfMass.Z:0.###}) m");
             stdout.WriteLine($"compression mean {100 * d.MeanCompression:0.###}% max {100 * d.MaxCompression:0.##}%, " +
-                             $"penetrations {d.Penetrations} (fluid the safety clamp caught), spray contacts {d.SprayContacts}");
+                             $"penetrations {d.Penetrations} (fluid the safety clamp caught), spray contacts {d.SprayContacts}" +
+                             (d.ColliderPenetrations + d.ColliderSprayContacts > 0 ? $"; inside colliders {d.ColliderPenetrations} and {d.ColliderSprayContacts}" : ""));
             if (run.Iterations.density > 0)
                 stdout.WriteLine($"Dfsph iterations per step: {run.Iterations.density:0.##} density, {run.Iterations.divergence:0.##} divergence" +
                                  (run.Iterations.atLimit > 0 ? $", {run.Iterations.atLimit} solves stopped at MaxIterations" : ""));

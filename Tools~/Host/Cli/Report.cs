@@ -72,6 +72,8 @@ namespace Rill.Sph.Host.Cli
             ["maxCompression"] = d.MaxCompression,
             ["penetrations"] = d.Penetrations,
             ["sprayContacts"] = d.SprayContacts,
+            ["colliderPenetrations"] = d.ColliderPenetrations,
+            ["colliderSprayContacts"] = d.ColliderSprayContacts,
             ["maxSpeed"] = d.MaxSpeed,
             ["kineticEnergy"] = d.KineticEnergy,
             ["momentum"] = new[] { d.Momentum.X, d.Momentum.Y, d.Momentum.Z },

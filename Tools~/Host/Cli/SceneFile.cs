@@ -72,7 +72,7 @@ namespace Rill.Sph.Host.Cli
         public static Loaded Parse(JsonElement root, string defaultName, string where)
         {
             var reader = new Reader(where);
-            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "jitter", "seed", "settings", "camera");
+            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "colliders", "jitter", "seed", "settings", "camera");
             var scene = new FluidScene();
             var loaded = new Loaded { Name = defaultName, Scene = scene, Duration = 1.0 };
 
@@ -109,6 +109,13 @@ namespace Rill.Sph.Host.Cli
                     scene.Particles.Add(new FluidParticle(reader.Vector(p, field + ".position"), velocity));
                 }
             }
+            if (root.TryGetProperty("colliders", out JsonElement colliders))
+            {
+                reader.Array(colliders, "colliders");
+                int i = 0;
+                foreach (JsonElement collider in colliders.EnumerateArray())
+                    scene.Colliders.Add(ReadCollider(reader, collider, $"colliders[{i++}]"));
+            }
             if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
             if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
             if (root.TryGetProperty("settings", out JsonElement settings)) ReadSettings(reader, settings, scene.Settings);
@@ -121,6 +128,44 @@ namespace Rill.Sph.Host.Cli
             if (problems.Count > 0)
                 throw new UsageException($"{where}: invalid scene:\n  " + string.Join("\n  ", problems));
             return loaded;
+        }
+
+        // Shapes by name; rotation as Euler angles in degrees, applied z, x, y as Unity's Transform applies them.
+        static FluidCollider ReadCollider(Reader reader, JsonElement e, string field)
+        {
+            reader.Object(e, field, "shape", "center", "radius", "halfSize", "halfLength", "rotation", "velocity", "angularVelocity");
+            string Require(string name) => e.TryGetProperty(name, out _) ? name : throw new UsageException($"{reader.Where}: '{field}.{name}' is required");
+            Vector3 center = reader.Vector(e.GetProperty(Require("center")), field + ".center");
+            Quaternion rotation = Quaternion.Identity;
+            if (e.TryGetProperty("rotation", out JsonElement r))
+            {
+                Vector3 degrees = reader.Vector(r, field + ".rotation") * (MathF.PI / 180);
+                rotation = Quaternion.CreateFromYawPitchRoll(degrees.Y, degrees.X, degrees.Z);
+            }
+            string shape = reader.String(e.GetProperty(Require("shape")), field + ".shape");
+            FluidCollider c;
+            switch (shape)
+            {
+                case "sphere":
+                    c = FluidCollider.Sphere(center, (float)reader.Number(e.GetProperty(Require("radius")), field + ".radius"));
+                    c.Rotation = rotation;
+                    break;
+                case "box":
+                    c = FluidCollider.Box(center, reader.Vector(e.GetProperty(Require("halfSize")), field + ".halfSize"), rotation);
+                    break;
+                case "capsule":
+                    c = FluidCollider.Capsule(center, (float)reader.Number(e.GetProperty(Require("radius")), field + ".radius"),
+                        (float)reader.Number(e.GetProperty(Require("halfLength")), field + ".halfLength"), rotation);
+                    break;
+                default:
+                    throw new UsageException($"{reader.Where}: '{field}.shape' = '{shape}': must be \"sphere\", \"box\" or \"capsule\"");
+            }
+            foreach (var (name, allowed) in new[] { ("radius", shape != "box"), ("halfSize", shape == "box"), ("halfLength", shape == "capsule") })
+                if (!allowed && e.TryGetProperty(name, out _))
+                    throw new UsageException($"{reader.Where}: '{field}.{name}' is not a field of a {shape}");
+            if (e.TryGetProperty("velocity", out JsonElement v)) c.Velocity = reader.Vector(v, field + ".velocity");
+            if (e.TryGetProperty("angularVelocity", out JsonElement w)) c.AngularVelocity = reader.Vector(w, field + ".angularVelocity");
+            return c;
         }
 
         static void ReadCamera(Reader reader, JsonElement e, CameraBlock c)

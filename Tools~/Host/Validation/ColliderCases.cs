@@ -1,0 +1,103 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using Rill.Sph.Core;
+using Rill.Sph.Host.Vulkan;
+
+namespace Rill.Sph.Host.Validation
+{
+    /// <summary>
+    /// Issue 9's leak cases: fluid driven hard at colliders, judged by the particles of the fluid body the safety
+    /// clamp found inside a collider (which the clamp's own output, always outside, cannot show) and by the
+    /// particles found inside at each sampled step before any could be moved out by a later substep.
+    /// </summary>
+    public static class ColliderCases
+    {
+        public sealed class Outcome
+        {
+            public string Case;
+            public int Particles;
+            public long Steps;
+            public long ColliderPenetrations, ColliderSprayContacts, WallPenetrations;
+            public int MostInsideAtASample;
+            public double WallSeconds;
+            public FluidDiagnostics Final;
+        }
+
+        static FluidScene Water(Box container, float spacing)
+        {
+            var scene = new FluidScene { Container = container, Settings = FluidSettings.Water(spacing) };
+            scene.Settings.CourantNumber = 0.1f;
+            return scene;
+        }
+
+        /// <summary>(name, scene, seconds to run).</summary>
+        public static IEnumerable<(string name, FluidScene scene, double duration)> All(CaseSize size)
+        {
+            float s = size == CaseSize.Full ? 0.005f : 0.01f;
+
+            // A column of water shot at 10 m/s at a plate one spacing thick, turned 30 degrees about z and 20 about y.
+            FluidScene jet = Water(new Box(Vector3.Zero, new Vector3(0.5f, 0.3f, 0.2f)), s);
+            jet.Settings.Gravity = Vector3.Zero;
+            jet.Blocks.Add(new FluidBlock(new Box(new Vector3(0.02f, 0.13f, 0.08f), new Vector3(0.18f, 0.17f, 0.12f)), new Vector3(10, 0, 0)));
+            jet.Colliders.Add(FluidCollider.Box(new Vector3(0.35f, 0.15f, 0.1f), new Vector3(0.5f * s, 0.1f, 0.08f),
+                Quaternion.CreateFromYawPitchRoll(20 * MathF.PI / 180, 0, 30 * MathF.PI / 180)));
+            yield return ("jet at 10 m/s into a thin turned plate", jet, 0.05);
+
+            // A paddle swept at 2 m/s through a pool, and one turning at 20 rad/s in it.
+            FluidScene paddle = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.16f, 0.08f)), s);
+            paddle.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.4f, 0.06f, 0.08f))));
+            paddle.Colliders.Add(FluidCollider.Box(new Vector3(0.05f, 0.08f, 0.04f), new Vector3(0.01f, 0.07f, 0.025f)).Moving(new Vector3(2, 0, 0)));
+            paddle.Colliders.Add(FluidCollider.Capsule(new Vector3(0.32f, 0.04f, 0.04f), 0.01f, 0.03f, Quaternion.CreateFromYawPitchRoll(0, 0, MathF.PI / 2))
+                .Moving(Vector3.Zero, new Vector3(0, 0, 20)));
+            yield return ("paddles at 2 m/s and 20 rad/s in a pool", paddle, 0.12);
+
+            // Water falling onto a ball on the floor.
+            FluidScene ball = Water(new Box(Vector3.Zero, new Vector3(0.2f, 0.3f, 0.2f)), s);
+            ball.Blocks.Add(new FluidBlock(new Box(new Vector3(0.03f, 0.12f, 0.03f), new Vector3(0.17f, 0.2f, 0.17f))));
+            ball.Colliders.Add(FluidCollider.Sphere(new Vector3(0.1f, 0.05f, 0.1f), 0.05f));
+            yield return ("water poured onto a ball", ball, 0.3);
+        }
+
+        public static Outcome Run(VulkanComputeDevice device, string name, FluidScene scene, double duration)
+        {
+            using var solver = new FluidSolver(device, scene);
+            var outcome = new Outcome { Case = name, Particles = solver.ParticleCount };
+            ParticleState last = null;
+            outcome.WallSeconds = Runner.Run(device, solver, duration, duration / 20, (t, state) =>
+            {
+                last = state;
+                FluidCollider[] colliders = solver.ReadColliders();
+                int inside = state.Positions.Count(p => colliders.Any(c => c.SignedDistance(new Double3(p)).Distance < -1e-6));
+                outcome.MostInsideAtASample = Math.Max(outcome.MostInsideAtASample, inside);
+                return Runner.Healthy(FluidDiagnostics.Measure(state, scene.Settings, scene.Container));
+            });
+            outcome.Final = FluidDiagnostics.Measure(last, scene.Settings, scene.Container);
+            outcome.Steps = solver.StepCount;
+            (outcome.ColliderPenetrations, outcome.ColliderSprayContacts) = solver.ColliderCatches;
+            outcome.WallPenetrations = outcome.Final.Penetrations - outcome.ColliderPenetrations;
+            return outcome;
+        }
+
+        public static IEnumerable<CaseResult> Rows(VulkanComputeDevice device, CaseSize size)
+        {
+            foreach (var (name, scene, duration) in All(size))
+            {
+                Outcome o = Run(device, name, scene, duration);
+                yield return new CaseResult("colliders: " + name,
+                    $"{o.ColliderPenetrations} pen. in colliders ({o.ColliderSprayContacts} spray), {o.MostInsideAtASample} inside at a sample, {o.Particles} p.",
+                    "0 pen. in colliders, none inside", o.ColliderPenetrations == 0 && o.MostInsideAtASample == 0 && Runner.Healthy(o.Final))
+                {
+                    Kind = CaseKind.Target,
+                    Data =
+                    {
+                        ["particles"] = o.Particles, ["steps"] = o.Steps, ["colliderPenetrations"] = o.ColliderPenetrations,
+                        ["colliderSprayContacts"] = o.ColliderSprayContacts, ["wallPenetrations"] = o.WallPenetrations,
+                        ["mostInsideAtASample"] = o.MostInsideAtASample, ["wallSeconds"] = o.WallSeconds,
+                    },
+                };
+            }
+        }
+    }
+}
