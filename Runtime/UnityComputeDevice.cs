@@ -121,6 +121,8 @@ namespace Rill.Sph
 
         public void GetData<T>(T[] data) where T : unmanaged => Buffer.GetData(data, 0, 0, data.Length);
 
+        public void GetData<T>(T[] data, int first) where T : unmanaged => Buffer.GetData(data, 0, first, data.Length);
+
         public void Dispose()
         {
             Buffer?.Release();

@@ -34,6 +34,7 @@ namespace Rill.Sph
         {
             scene.ThrowIfInvalid();
             RequireBurstMethod(scene.Settings);
+            RequireFixedCount(scene);
             Container = scene.Container;
             settings = scene.Settings.Clone();
 
@@ -324,6 +325,21 @@ namespace Rill.Sph
                     new SettingsProblem(nameof(FluidSettings.Method), s.Method.ToString(),
                         $"Muller2003 or Dfsph on the Burst solver; {s.Method} runs on the Compute Shaders backend only"),
                 });
+        }
+
+        // The Burst solver is the fallback where no GPU is (CI with -nographics); it keeps a fixed particle
+        // count rather than a second copy of the emitter and drain bookkeeping that only the GPU path needs.
+        static void RequireFixedCount(FluidScene scene)
+        {
+            var problems = new List<SettingsProblem>();
+            if (scene.Emitters.Count > 0)
+                problems.Add(new SettingsProblem(nameof(FluidScene.Emitters), $"{scene.Emitters.Count} emitter(s)",
+                    "none on the Burst solver, which keeps a fixed particle count; emitters run on the Compute Shaders backend"));
+            if (scene.Drains.Count > 0)
+                problems.Add(new SettingsProblem(nameof(FluidScene.Drains), $"{scene.Drains.Count} drain(s)",
+                    "none on the Burst solver, which keeps a fixed particle count; drains run on the Compute Shaders backend"));
+            if (problems.Count > 0)
+                throw new FluidSettingsException(problems);
         }
     }
 }

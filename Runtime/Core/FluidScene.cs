@@ -45,7 +45,15 @@ namespace Rill.Sph.Core
         public uint Seed = 1;
         public FluidSettings Settings = new FluidSettings();
 
+        // Emitters and drains (Documentation~/emitters-and-drains.md): the particle count varies at run time.
+        public List<Emitter> Emitters = new List<Emitter>();
+        public List<Drain> Drains = new List<Drain>();
+        /// <summary>The most particles alive at once, which sizes every per-particle buffer; 0: the initial count plus all the emitters emit.</summary>
+        public int Capacity;
+
         public const int MaxParticles = 1 << 22;
+        /// <summary>MAX_EMITTERS and MAX_DRAINS of Shaders/Emitters: the kernels walk them unrolled.</summary>
+        public const int MaxEmitters = 16, MaxDrains = 16;
         public const float MaxJitter = 0.5f;
 
         /// <summary>Problems of the settings and of the scene together.</summary>
@@ -85,15 +93,26 @@ namespace Rill.Sph.Core
                     problems.Add(new SettingsProblem(name, p.Position.ToString(), $"inside the container {Container}"));
             }
 
+            if (Emitters.Count > MaxEmitters)
+                problems.Add(new SettingsProblem(nameof(Emitters), $"{Emitters.Count} emitters", $"at most {MaxEmitters}"));
+            if (Drains.Count > MaxDrains)
+                problems.Add(new SettingsProblem(nameof(Drains), $"{Drains.Count} drains", $"at most {MaxDrains}"));
+            for (int i = 0; i < Emitters.Count; i++)
+                Emitters[i].Validate($"Emitters[{i}]", Container, Settings.ParticleSpacing, problems);
+            for (int i = 0; i < Drains.Count; i++)
+                Drains[i].Validate($"Drains[{i}]", problems);
+
             if (problems.Count > 0)
                 return problems;
 
             long count = ParticleLattice.Count(this);
-            if (count == 0)
+            if (count == 0 && Emitters.Count == 0)
                 problems.Add(new SettingsProblem("particle count", "0",
-                    $"at least 1: add Particles, or Blocks at least ParticleSpacing ({Settings.ParticleSpacing} m) thick on every axis"));
+                    $"at least 1: add Particles, Emitters, or Blocks at least ParticleSpacing ({Settings.ParticleSpacing} m) thick on every axis"));
             else if (count > MaxParticles)
                 problems.Add(new SettingsProblem("particle count", count.ToString(), $"at most {MaxParticles}"));
+            else
+                CheckCapacity(count, problems);
 
             CellGrid.CheckCellCount(Container, Settings.SmoothingRadius, problems);
             return problems;
@@ -108,7 +127,42 @@ namespace Rill.Sph.Core
             Jitter = Jitter,
             Seed = Seed,
             Settings = Settings.Clone(),
+            Emitters = new List<Emitter>(Emitters),
+            Drains = new List<Drain>(Drains),
+            Capacity = Capacity,
         };
+
+        /// <summary>The initial count plus everything the emitters emit over their windows; long.MaxValue if one never stops.</summary>
+        public long EmissionLimit()
+        {
+            long limit = ParticleLattice.Count(this);
+            foreach (Emitter e in Emitters)
+            {
+                long total = e.Total;
+                if (total == long.MaxValue) return long.MaxValue;
+                limit += Math.Min(total, MaxParticles + 1L);
+            }
+            return limit;
+        }
+
+        /// <summary>The capacity a solver of this valid scene allocates: Capacity, or by default EmissionLimit.</summary>
+        public int ResolvedCapacity() => Capacity > 0 ? Capacity : (int)EmissionLimit();
+
+        void CheckCapacity(long initial, List<SettingsProblem> problems)
+        {
+            long limit = EmissionLimit();
+            string limitText = limit == long.MaxValue ? "unbounded (an emitter with no End)" : limit.ToString();
+            if (Capacity < 0 || Capacity > MaxParticles)
+                problems.Add(new SettingsProblem(nameof(Capacity), Capacity.ToString(), $"0 (the initial count plus all the emitters emit) or a count in [1, {MaxParticles}]"));
+            else if (Capacity == 0 && limit > MaxParticles)
+                problems.Add(new SettingsProblem(nameof(Capacity), "0",
+                    $"a count in [{Math.Max(initial, 1)}, {MaxParticles}] when the initial particles plus all the emitters emit ({limitText}) exceed {MaxParticles}; a drain keeps a never-ending emitter within it"));
+            else if (Capacity > 0 && Capacity < initial)
+                problems.Add(new SettingsProblem(nameof(Capacity), Capacity.ToString(), $"at least the initial particle count ({initial})"));
+            else if (Capacity > 0 && Drains.Count == 0 && Capacity < limit)
+                problems.Add(new SettingsProblem(nameof(Capacity), Capacity.ToString(),
+                    $"at least {limitText}, the initial particles plus all the emitters emit, as there is no drain to make room; or 0 for that"));
+        }
 
         public void ThrowIfInvalid()
         {

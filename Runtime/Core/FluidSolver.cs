@@ -9,6 +9,8 @@ namespace Rill.Sph.Core
     /// then the pressure method's passes around the shared ones (non-pressure forces, the clock, the
     /// integrator with its counted safety clamp). The method is Settings.Method (Documentation~/methods.md).
     /// The particle state stays in the order of the last sort; Ids says which particle is where.
+    /// With emitters and drains (Documentation~/emitters-and-drains.md) the live count varies below
+    /// the capacity: emitters append before the sort, and the sort leaves out the drained particles.
     /// </summary>
     public sealed class FluidSolver : IDisposable
     {
@@ -18,6 +20,10 @@ namespace Rill.Sph.Core
         readonly List<IComputeBuffer> owned = new List<IComputeBuffer>();
         readonly ParticleBuffers particles;
         readonly SubstepContext context;
+        readonly FluidConstants[] constantValues = new FluidConstants[1];
+        readonly ParticleEmission emission;
+        readonly DrainVolumes drains;
+        readonly uint[] liveCount = new uint[1];
 
         IComputeShader neighbourStats;
         IComputeBuffer neighbourCounts;
@@ -37,7 +43,8 @@ namespace Rill.Sph.Core
             grid = new CellGrid(Container, settings.SmoothingRadius);
 
             List<FluidParticle> initial = ParticleLattice.Fill(scene);
-            int n = ParticleCount = initial.Count;
+            int n = initial.Count;
+            int capacity = Capacity = scene.ResolvedCapacity();
 
             // A device can refuse a shader or a buffer halfway; nothing created so far may leak.
             try
@@ -45,18 +52,19 @@ namespace Rill.Sph.Core
                 particles = new ParticleBuffers
                 {
                     Count = n,
-                    Positions = Create(ComputeBufferKind.Structured, n, Float4),
-                    Velocities = Create(ComputeBufferKind.Structured, n, Float4),
-                    Ids = Create(ComputeBufferKind.Structured, n, sizeof(uint)),
-                    SortedPositions = Create(ComputeBufferKind.Structured, n, Float4),
-                    SortedVelocities = Create(ComputeBufferKind.Structured, n, Float4),
-                    SortedIds = Create(ComputeBufferKind.Structured, n, sizeof(uint)),
+                    Capacity = capacity,
+                    Positions = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    Velocities = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    Ids = Create(ComputeBufferKind.Structured, capacity, sizeof(uint)),
+                    SortedPositions = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    SortedVelocities = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    SortedIds = Create(ComputeBufferKind.Structured, capacity, sizeof(uint)),
                     Constants = Create(ComputeBufferKind.Constant, 1, System.Runtime.InteropServices.Marshal.SizeOf<FluidConstants>()),
                 };
                 context = new SubstepContext(device, particles, owned)
                 {
-                    Densities = Create(ComputeBufferKind.Structured, n, sizeof(float)),
-                    Forces = Create(ComputeBufferKind.Structured, n, Float4),
+                    Densities = Create(ComputeBufferKind.Structured, capacity, sizeof(float)),
+                    Forces = Create(ComputeBufferKind.Structured, capacity, Float4),
                     Penetrations = Create(ComputeBufferKind.Structured, 2, sizeof(uint)),
                 };
                 context.Integrator = new Integrator(context);
@@ -74,6 +82,12 @@ namespace Rill.Sph.Core
                 Velocities.SetData(velocities);
                 Ids.SetData(ids);
 
+                // Only a scene that has them creates them: without, no pass and no readback is added.
+                if (scene.Emitters.Count > 0)
+                    emission = new ParticleEmission(context, scene.Emitters, settings.ParticleSpacing, (uint)n);
+                if (scene.Drains.Count > 0)
+                    drains = new DrainVolumes(context, scene.Drains);
+
                 WriteConstants();
                 CreateMethod();
                 CreateSpatialSort();
@@ -85,7 +99,16 @@ namespace Rill.Sph.Core
             }
         }
 
-        public int ParticleCount { get; }
+        /// <summary>The live particles, in slots [0, ParticleCount) of every per-particle buffer.</summary>
+        public int ParticleCount => particles.Count;
+        /// <summary>The slots every per-particle buffer has: the most particles alive at once.</summary>
+        public int Capacity { get; }
+        /// <summary>Particles the emitters added since the start.</summary>
+        public long Emitted => emission?.Emitted ?? 0;
+        /// <summary>Particles due from the emitters that found the capacity full, since the start.</summary>
+        public long EmissionsSkipped => emission?.Skipped ?? 0;
+        /// <summary>Particles the drains removed since the start.</summary>
+        public long Drained { get; private set; }
         public Box Container { get; }
         public CellGrid Grid => grid;
         public FluidSettings Settings => settings.Clone();
@@ -165,12 +188,35 @@ namespace Rill.Sph.Core
                 Bind();
             for (int s = 0; s < substeps; s++)
             {
-                spatialSort.Build();
-                method.Substep(settings);
-                if (!clocked)
-                    fixedStepTime += settings.TimeStep;
+                if (emission != null && !emission.Finished && emission.Emit(SimulatedTime) > 0)
+                    WriteCount();
                 StepCount++;
+                // No particle to move: the clock of a method that keeps it on the GPU would not advance.
+                if (particles.Count == 0)
+                {
+                    fixedStepTime += settings.TimeStep;
+                    continue;
+                }
+                spatialSort.Build();
+                if (drains != null)
+                    Drain();
+                if (particles.Count > 0)
+                    method.Substep(settings);
+                if (!clocked || particles.Count == 0)
+                    fixedStepTime += settings.TimeStep;
             }
+        }
+
+        // The sort left the drained particles out; how many it kept is the first slot past the last cell.
+        // This readback is the price of drains: one 4-byte wait per substep.
+        void Drain()
+        {
+            spatialSort.CellStarts.GetData(liveCount, grid.CellCount);
+            int live = (int)liveCount[0];
+            if (live == particles.Count) return;
+            Drained += particles.Count - live;
+            particles.Count = live;
+            WriteCount();
         }
 
         /// <summary>
@@ -188,7 +234,10 @@ namespace Rill.Sph.Core
             }
         }
 
-        /// <summary>Reads every particle back, indexed by id.</summary>
+        /// <summary>
+        /// Reads every live particle back, in the order of their ids (State.Ids). Without emitters and drains
+        /// the ids are 0 .. ParticleCount - 1, so entry i is particle i.
+        /// </summary>
         public ParticleState ReadState()
         {
             ThrowIfDisposed();
@@ -196,6 +245,10 @@ namespace Rill.Sph.Core
             var slots = new ParticleState(n);
             var ids = new uint[n];
             Ids.GetData(ids);
+            var order = new int[n];
+            for (int i = 0; i < n; i++)
+                order[i] = i;
+            Array.Sort((uint[])ids.Clone(), order);
             Positions.GetData(slots.Positions);
             Velocities.GetData(slots.Velocities);
             Densities.GetData(slots.Densities);
@@ -204,21 +257,23 @@ namespace Rill.Sph.Core
 
             var (penetrations, contacts) = ClampCatches;
             var state = new ParticleState(n) { Penetrations = penetrations, SprayContacts = contacts };
-            for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
             {
-                uint id = ids[i];
-                state.Positions[id] = slots.Positions[i];
-                state.Velocities[id] = slots.Velocities[i];
-                state.Densities[id] = slots.Densities[i];
-                state.Forces[id] = slots.Forces[i];
-                state.Pressures[id] = slots.Pressures[i];
+                int i = order[j];
+                state.Ids[j] = ids[i];
+                state.Positions[j] = slots.Positions[i];
+                state.Velocities[j] = slots.Velocities[i];
+                state.Densities[j] = slots.Densities[i];
+                state.Forces[j] = slots.Forces[i];
+                state.Pressures[j] = slots.Pressures[i];
             }
             return state;
         }
 
         /// <summary>
         /// Sorts the current positions and counts, per particle id, what the neighbour search visits.
-        /// A diagnostic: it changes no particle state.
+        /// A diagnostic: it changes no particle state, except that a drain removes the particles inside it
+        /// as the next substep would.
         /// </summary>
         public NeighbourCount[] CountNeighbours()
         {
@@ -226,7 +281,7 @@ namespace Rill.Sph.Core
             if (neighbourStats == null)
             {
                 neighbourStats = device.LoadShader("NeighbourStats");
-                neighbourCounts = Create(ComputeBufferKind.Structured, ParticleCount, 16);
+                neighbourCounts = Create(ComputeBufferKind.Structured, Capacity, 16);
             }
             int kernel = neighbourStats.FindKernel("CountNeighbours");
             neighbourStats.SetConstantBuffer("FluidConstants", particles.Constants);
@@ -236,13 +291,16 @@ namespace Rill.Sph.Core
             neighbourStats.SetBuffer(kernel, "NeighbourCounts", neighbourCounts);
 
             spatialSort.Build();
+            // The sort has left the drained particles out of the sorted slots the pass reads.
+            if (drains != null)
+                Drain();
             neighbourStats.Dispatch(kernel, SubstepContext.GroupsFor(ParticleCount, neighbourStats, kernel), 1, 1);
 
             var slots = new NeighbourCount[ParticleCount];
             var ids = new uint[ParticleCount];
             neighbourCounts.GetData(slots);
             particles.SortedIds.GetData(ids);
-            var byId = new NeighbourCount[ParticleCount];
+            var byId = new NeighbourCount[emission?.NextId ?? (uint)ParticleCount];
             for (int i = 0; i < slots.Length; i++)
                 byId[ids[i]] = slots[i];
             return byId;
@@ -261,7 +319,18 @@ namespace Rill.Sph.Core
         }
 
         void WriteConstants()
-            => particles.Constants.SetData(new[] { FluidConstants.Create(settings, Container, grid, ParticleCount) });
+        {
+            constantValues[0] = FluidConstants.Create(settings, Container, grid, ParticleCount);
+            particles.Constants.SetData(constantValues);
+        }
+
+        // The live count changed: the kernels read it as ParticleCount, and the bitonic sort pads it to SortCount.
+        void WriteCount()
+        {
+            constantValues[0].ParticleCount = (uint)particles.Count;
+            constantValues[0].SortCount = (uint)PairSorter.PaddedCount(particles.Count);
+            particles.Constants.SetData(constantValues);
+        }
 
         void CreateMethod()
         {
@@ -279,7 +348,7 @@ namespace Rill.Sph.Core
 
         void CreateSpatialSort()
         {
-            spatialSort = SpatialSort.Create(settings.Sort, device, particles, grid.CellCount);
+            spatialSort = SpatialSort.Create(settings.Sort, device, particles, grid.CellCount, drains);
             Bind();
         }
 

@@ -57,5 +57,8 @@ namespace Rill.Sph.Core
 
         /// <summary>Waits for all work dispatched so far and copies data.Length elements from the start of the buffer.</summary>
         void GetData<T>(T[] data) where T : unmanaged;
+
+        /// <summary>Waits for all work dispatched so far and copies data.Length elements from element first of the buffer (T its element type).</summary>
+        void GetData<T>(T[] data, int first) where T : unmanaged;
     }
 }

@@ -3,11 +3,13 @@ using System.Numerics;
 namespace Rill.Sph.Core
 {
     /// <summary>
-    /// A copy of every particle, indexed by particle id. Densities and forces are the ones the
+    /// A copy of every live particle, in the order of their ids. Densities and forces are the ones the
     /// last substep computed, at the positions it started from.
     /// </summary>
     public sealed class ParticleState
     {
+        /// <summary>Each entry's particle id, ascending; 0 .. Count - 1 in a scene without emitters and drains.</summary>
+        public readonly uint[] Ids;
         public readonly Vector4[] Positions;
         public readonly Vector4[] Velocities;
         public readonly float[] Densities;
@@ -21,6 +23,9 @@ namespace Rill.Sph.Core
 
         public ParticleState(int count)
         {
+            Ids = new uint[count];
+            for (int i = 0; i < count; i++)
+                Ids[i] = (uint)i;
             Positions = new Vector4[count];
             Velocities = new Vector4[count];
             Densities = new float[count];

@@ -21,7 +21,10 @@ namespace Rill.Sph.Core
 
         public IComputeDevice Device { get; }
         public ParticleBuffers Particles { get; }
+        /// <summary>The live particles: thread counts follow it.</summary>
         public int ParticleCount => Particles.Count;
+        /// <summary>The slots of every per-particle buffer: sizes follow it.</summary>
+        public int Capacity => Particles.Capacity;
 
         /// <summary>rho of every particle at the start of the substep (kg/m^3).</summary>
         public IComputeBuffer Densities { get; internal set; }

@@ -34,13 +34,15 @@ namespace Rill.Sph.Tests.Host
             Assert.That(Marshal.SizeOf<FluidConstants>() % 16, Is.EqualTo(0));
         }
 
+        /// <summary>Scalars, or float4s and structs of them (the drain volumes): never the 12 bytes of a float3.</summary>
         [Test]
         public void StructuredBuffersHoldFloat4OrScalars([ValueSource(nameof(Shaders))] string shader)
         {
             var compiled = (VulkanComputeShader)Gpu.Device.LoadShader(shader);
             for (int k = 0; k < Gpu.Device.Compiler.Kernels(shader).Count; k++)
                 foreach (SpirvBinding b in compiled.Reflect(k).Bindings.Where(b => !b.IsConstantBuffer))
-                    Assert.That(b.ArrayStride, Is.EqualTo(4).Or.EqualTo(16), $"{shader} kernel {k} buffer {b.Name}");
+                    Assert.That(b.ArrayStride == 4 || (b.ArrayStride > 0 && b.ArrayStride % 16 == 0), Is.True,
+                        $"{shader} kernel {k} buffer {b.Name}: stride {b.ArrayStride}");
         }
 
         [Test]

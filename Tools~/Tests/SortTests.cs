@@ -109,6 +109,7 @@ namespace Rill.Sph.Tests.Host
             var p = new ParticleBuffers
             {
                 Count = count,
+                Capacity = count,
                 Positions = Buffer(count, 16), Velocities = Buffer(count, 16), Ids = Buffer(count, 4),
                 SortedPositions = Buffer(count, 16), SortedVelocities = Buffer(count, 16), SortedIds = Buffer(count, 4),
             };

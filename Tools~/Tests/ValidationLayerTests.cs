@@ -60,6 +60,31 @@ namespace Rill.Sph.Tests.Host
             Assert.That(device.Validation.Messages.Skip(before), Is.Empty);
         }
 
+        /// <summary>The emitting kernel and the sorts' draining kernels, with particles coming and going, under the same layer.</summary>
+        [TestCase(NeighbourSort.Counting)]
+        [TestCase(NeighbourSort.Bitonic)]
+        public void TheEmitterAndDrainPathsPassTheValidationLayer(NeighbourSort sort)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.2f, 0.2f, 0.2f)), Settings = FluidSettings.Water() };
+            scene.Settings.Sort = sort;
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.1f, 0.1f, 0.1f))));
+            scene.Emitters.Add(Emitter.Nozzle(new Vector3(0.1f, 0.15f, 0.1f), -Vector3.UnitY, 0.02f, 2f, 500f));
+            scene.Emitters.Add(Emitter.Box(new Vector3(0.15f, 0.15f, 0.15f), new Vector3(0.04f, 0.04f, 0.04f), Vector3.Zero, 900f, 0, 0.05f));
+            scene.Drains.Add(Drain.Sphere(new Vector3(0.02f, 0.02f, 0.02f), 0.03f));
+            scene.Drains.Add(Drain.Box(new Vector3(0.1f, 0.01f, 0.1f), new Vector3(0.05f, 0.02f, 0.05f)));
+            scene.Capacity = 400;
+            int before = device.Validation.Messages.Count;
+            using (var solver = new FluidSolver(device, scene))
+            {
+                solver.Step(4);
+                Assert.That(solver.Emitted, Is.GreaterThan(0));
+                Assert.That(solver.Drained, Is.GreaterThan(0));
+                solver.ReadState();
+                solver.CountNeighbours();
+            }
+            Assert.That(device.Validation.Messages.Skip(before), Is.Empty);
+        }
+
         static IEnumerable<TestCaseData> EveryKernelPath()
         {
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })

@@ -15,6 +15,8 @@ namespace Rill.Sph.Core
     /// <summary>
     /// Builds the neighbour grid of one substep: CellStarts for the current positions, and the
     /// particle data copied into cell order (SortedPositions, SortedVelocities, SortedIds).
+    /// With drains, the particles inside one are left out: the sorted arrays then end at
+    /// CellStarts[CellCount], the live count of the rest of the substep.
     /// </summary>
     public abstract class SpatialSort : IDisposable
     {
@@ -64,16 +66,30 @@ namespace Rill.Sph.Core
             owned.Clear();
         }
 
-        public static SpatialSort Create(NeighbourSort method, IComputeDevice device, ParticleBuffers particles, int cellCount)
+        /// <summary>Binds the drain volumes to the draining kernel; null drains: the plain kernel, which reads none.</summary>
+        protected static int KeyKernel(IComputeShader shader, string plain, DrainVolumes drains)
+        {
+            if (drains == null)
+                return shader.FindKernel(plain);
+            int kernel = shader.FindKernel(plain + "Draining");
+            shader.SetBuffer(kernel, "DrainVolumes", drains.Buffer);
+            shader.SetConstantBuffer("DrainConstants", drains.Constants);
+            return kernel;
+        }
+
+        public static SpatialSort Create(NeighbourSort method, IComputeDevice device, ParticleBuffers particles, int cellCount, DrainVolumes drains = null)
             => method == NeighbourSort.Counting
-                ? (SpatialSort)new CountingSpatialSort(device, particles, cellCount)
-                : new BitonicSpatialSort(device, particles, cellCount);
+                ? (SpatialSort)new CountingSpatialSort(device, particles, cellCount, drains)
+                : new BitonicSpatialSort(device, particles, cellCount, drains);
     }
 
     /// <summary>The particle buffers a sort reads from and writes to.</summary>
     public sealed class ParticleBuffers
     {
+        /// <summary>The live particles, in slots [0, Count): ParticleCount of the constants.</summary>
         public int Count;
+        /// <summary>The slots every per-particle buffer has.</summary>
+        public int Capacity;
         public IComputeBuffer Positions, Velocities, Ids;
         public IComputeBuffer SortedPositions, SortedVelocities, SortedIds;
         public IComputeBuffer Constants;
@@ -93,15 +109,15 @@ namespace Rill.Sph.Core
 
         readonly IComputeShader shader;
         readonly int countKernel, sumLevelKernel, scanLevelKernel, startsKernel, listKernel, scatterKernel;
-        readonly int particleCount;
+        readonly ParticleBuffers particles;
         readonly (int first, int count)[] levels;
 
-        public CountingSpatialSort(IComputeDevice device, ParticleBuffers p, int cellCount) : base(device)
+        public CountingSpatialSort(IComputeDevice device, ParticleBuffers p, int cellCount, DrainVolumes drains = null) : base(device)
         {
-            particleCount = p.Count;
+            particles = p;
             levels = ScanLevels(cellCount);
             shader = device.LoadShader("CountingSort");
-            countKernel = shader.FindKernel("CountCells");
+            countKernel = KeyKernel(shader, "CountCells", drains);
             sumLevelKernel = shader.FindKernel("SumBlockSums");
             scanLevelKernel = shader.FindKernel("ScanBlockSums");
             startsKernel = shader.FindKernel("WriteCellStarts");
@@ -110,9 +126,9 @@ namespace Rill.Sph.Core
 
             var (lastFirst, lastCount) = levels[levels.Length - 1];
             int blockSumCount = lastFirst + lastCount;
-            IComputeBuffer keys = Create(p.Count, sizeof(uint));
-            IComputeBuffer arrivals = Create(p.Count, sizeof(uint));
-            IComputeBuffer members = Create(p.Count, sizeof(uint));
+            IComputeBuffer keys = Create(p.Capacity, sizeof(uint));
+            IComputeBuffer arrivals = Create(p.Capacity, sizeof(uint));
+            IComputeBuffer members = Create(p.Capacity, sizeof(uint));
             IComputeBuffer counts = Create(cellCount, sizeof(uint));
             IComputeBuffer blockSums = Create(blockSumCount, sizeof(uint));
             CellStarts = Create(cellCount + 1, sizeof(uint));
@@ -162,6 +178,7 @@ namespace Rill.Sph.Core
 
         public override void Build()
         {
+            int particleCount = particles.Count;
             shader.Dispatch(countKernel, Groups(particleCount, shader, countKernel), 1, 1);
             for (int l = 1; l < levels.Length; l++)
                 DispatchLevel(sumLevelKernel, levels[l - 1], levels[l].first);
@@ -187,22 +204,23 @@ namespace Rill.Sph.Core
     {
         readonly IComputeShader shader;
         readonly int keysKernel, startsKernel, reorderKernel;
-        readonly int particleCount, sortCount, cellCount;
+        readonly int cellCount;
+        readonly ParticleBuffers particles;
         readonly PairSorter sorter;
 
-        public BitonicSpatialSort(IComputeDevice device, ParticleBuffers p, int cellCount) : base(device)
+        public BitonicSpatialSort(IComputeDevice device, ParticleBuffers p, int cellCount, DrainVolumes drains = null) : base(device)
         {
-            particleCount = p.Count;
-            sortCount = PairSorter.PaddedCount(p.Count);
+            particles = p;
+            int sortCapacity = PairSorter.PaddedCount(p.Capacity);
             this.cellCount = cellCount;
             shader = device.LoadShader("NeighbourGrid");
-            keysKernel = shader.FindKernel("ComputeCellKeys");
+            keysKernel = KeyKernel(shader, "ComputeCellKeys", drains);
             startsKernel = shader.FindKernel("FindCellStarts");
             reorderKernel = shader.FindKernel("ReorderParticles");
             sorter = new PairSorter(shader);
 
-            IComputeBuffer keys = Create(sortCount, sizeof(uint));
-            IComputeBuffer indices = Create(sortCount, sizeof(uint));
+            IComputeBuffer keys = Create(sortCapacity, sizeof(uint));
+            IComputeBuffer indices = Create(sortCapacity, sizeof(uint));
             CellStarts = Create(cellCount + 1, sizeof(uint));
             CellTableBytes = sizeof(uint) * (cellCount + 1L);
 
@@ -217,8 +235,10 @@ namespace Rill.Sph.Core
             BindCopy(shader, reorderKernel, p);
         }
 
+        /// <summary>The constants' SortCount must be PairSorter.PaddedCount of the live count.</summary>
         public override void Build()
         {
+            int particleCount = particles.Count, sortCount = PairSorter.PaddedCount(particleCount);
             shader.Dispatch(keysKernel, Groups(sortCount, shader, keysKernel), 1, 1);
             sorter.Sort(sortCount);
             shader.Dispatch(startsKernel, Groups(cellCount + 1, shader, startsKernel), 1, 1);

@@ -14,7 +14,8 @@ namespace Rill.Sph.Core
         public const int ParticlesPerBlock = 256;
 
         readonly IComputeShader shader;
-        readonly int reduceKernel, chooseKernel, blockCount;
+        readonly int reduceKernel, chooseKernel;
+        readonly ParticleBuffers particles;
         readonly IComputeBuffer maxima;
 
         /// <param name="firstStep">dt "of the last substep" before the first one (TimeStep): what a solve that runs before this substep's dt is chosen sees.</param>
@@ -23,10 +24,10 @@ namespace Rill.Sph.Core
             shader = device.LoadShader("TimeStep");
             reduceKernel = shader.FindKernel("ReduceMotion");
             chooseKernel = shader.FindKernel("ChooseTimeStep");
-            blockCount = (p.Count + ParticlesPerBlock - 1) / ParticlesPerBlock;
+            particles = p;
             try
             {
-                maxima = device.CreateBuffer(ComputeBufferKind.Structured, blockCount, 16);
+                maxima = device.CreateBuffer(ComputeBufferKind.Structured, Math.Max(1, Blocks(p.Capacity)), 16);
                 Clock = device.CreateBuffer(ComputeBufferKind.Structured, 2, 16);
                 Clock.SetData(new[] { new Vector4(firstStep, 0, 0, 0), Vector4.Zero });
             }
@@ -52,9 +53,11 @@ namespace Rill.Sph.Core
         public void Choose()
         {
             int size = shader.GetThreadGroupSizeX(reduceKernel);
-            shader.Dispatch(reduceKernel, Math.Max(1, (blockCount + size - 1) / size), 1, 1);
+            shader.Dispatch(reduceKernel, Math.Max(1, (Blocks(particles.Count) + size - 1) / size), 1, 1);
             shader.Dispatch(chooseKernel, 1, 1, 1);
         }
+
+        static int Blocks(int particleCount) => (particleCount + ParticlesPerBlock - 1) / ParticlesPerBlock;
 
         public (double dt, double time) ReadClock()
         {

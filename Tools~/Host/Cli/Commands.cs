@@ -147,6 +147,9 @@ namespace Rill.Sph.Host.Cli
                              $"centre of mass ({d.CenterOfMass.X:0.###}, {d.CenterOfMass.Y:0.###}, {d.CenterOfMass.Z:0.###}) m");
             stdout.WriteLine($"compression mean {100 * d.MeanCompression:0.###}% max {100 * d.MaxCompression:0.##}%, " +
                              $"penetrations {d.Penetrations} (fluid the safety clamp caught), spray contacts {d.SprayContacts}");
+            if (scene.Scene.Emitters.Count + scene.Scene.Drains.Count > 0)
+                stdout.WriteLine($"particles: {run.Particles} at the start + {run.Emitted} emitted - {run.Drained} drained = {run.FinalParticles} of capacity {run.Capacity}" +
+                                 (run.EmissionsSkipped > 0 ? $"; {run.EmissionsSkipped} emissions skipped, the capacity full" : ""));
             if (run.Iterations.density > 0)
                 stdout.WriteLine($"Dfsph iterations per step: {run.Iterations.density:0.##} density, {run.Iterations.divergence:0.##} divergence" +
                                  (run.Iterations.atLimit > 0 ? $", {run.Iterations.atLimit} solves stopped at MaxIterations" : ""));
@@ -173,7 +176,7 @@ namespace Rill.Sph.Host.Cli
                 var v = state.Velocities[i];
                 float rho = state.Densities[i];
                 float pressure = state.Pressures[i];
-                csv.Append(string.Format(c, "{0},{1:R},{2:R},{3:R},{4:R},{5:R},{6:R},{7:R},{8:R}\n", i, p.X, p.Y, p.Z, v.X, v.Y, v.Z, rho, pressure));
+                csv.Append(string.Format(c, "{0},{1:R},{2:R},{3:R},{4:R},{5:R},{6:R},{7:R},{8:R}\n", state.Ids[i], p.X, p.Y, p.Z, v.X, v.Y, v.Z, rho, pressure));
             }
             File.WriteAllText(path, csv.ToString());
         }

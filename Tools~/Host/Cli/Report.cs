@@ -19,6 +19,16 @@ namespace Rill.Sph.Host.Cli
                 ["device"] = device.Name,
                 ["deviceType"] = device.DeviceType.ToString(),
                 ["particles"] = run.Particles,
+                ["particleFlow"] = scene.Emitters.Count + scene.Drains.Count > 0
+                    ? new Dictionary<string, long>
+                    {
+                        ["capacity"] = run.Capacity,
+                        ["finalParticles"] = run.FinalParticles,
+                        ["emitted"] = run.Emitted,
+                        ["drained"] = run.Drained,
+                        ["emissionsSkipped"] = run.EmissionsSkipped,
+                    }
+                    : null,
                 ["steps"] = run.Steps,
                 ["simulatedSeconds"] = run.SimulatedSeconds,
                 ["adaptiveStepSeconds"] = run.AdaptiveStepRange.longest > 0

@@ -72,7 +72,8 @@ namespace Rill.Sph.Host.Cli
         public static Loaded Parse(JsonElement root, string defaultName, string where)
         {
             var reader = new Reader(where);
-            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "jitter", "seed", "settings", "camera");
+            reader.Object(root, "scene", "name", "duration", "container", "blocks", "particles", "jitter", "seed", "settings", "camera",
+                "emitters", "drains", "capacity");
             var scene = new FluidScene();
             var loaded = new Loaded { Name = defaultName, Scene = scene, Duration = 1.0 };
 
@@ -112,6 +113,7 @@ namespace Rill.Sph.Host.Cli
             if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
             if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
             if (root.TryGetProperty("settings", out JsonElement settings)) ReadSettings(reader, settings, scene.Settings);
+            ReadEmittersAndDrains(reader, root, scene);
             loaded.Camera = CameraBlock.Default(scene.Container);
             if (root.TryGetProperty("camera", out JsonElement camera)) ReadCamera(reader, camera, loaded.Camera);
 
@@ -121,6 +123,99 @@ namespace Rill.Sph.Host.Cli
             if (problems.Count > 0)
                 throw new UsageException($"{where}: invalid scene:\n  " + string.Join("\n  ", problems));
             return loaded;
+        }
+
+        // After the settings: a volume flow becomes a rate at the scene's particle spacing.
+        static void ReadEmittersAndDrains(Reader reader, JsonElement root, FluidScene scene)
+        {
+            if (root.TryGetProperty("capacity", out JsonElement capacity))
+            {
+                uint n = reader.UInt(capacity, "capacity");
+                if (n > FluidScene.MaxParticles)
+                    throw new UsageException($"{reader.Where}: 'capacity' = {n}: must be at most {FluidScene.MaxParticles}, or 0 for the initial particles plus all the emitters emit");
+                scene.Capacity = (int)n;
+            }
+            if (root.TryGetProperty("emitters", out JsonElement emitters))
+            {
+                reader.Array(emitters, "emitters");
+                int i = 0;
+                foreach (JsonElement e in emitters.EnumerateArray())
+                    scene.Emitters.Add(ReadEmitter(reader, e, $"emitters[{i++}]", scene.Settings.ParticleSpacing));
+            }
+            if (root.TryGetProperty("drains", out JsonElement drains))
+            {
+                reader.Array(drains, "drains");
+                int i = 0;
+                foreach (JsonElement d in drains.EnumerateArray())
+                {
+                    string field = $"drains[{i++}]";
+                    string shape = Shape(reader, d, field, "box", "sphere");
+                    Vector3 center = reader.Vector(Required(reader, d, field, "center"), field + ".center");
+                    if (shape == "box")
+                    {
+                        reader.Object(d, field, "shape", "center", "size");
+                        scene.Drains.Add(Drain.Box(center, reader.Vector(Required(reader, d, field, "size"), field + ".size")));
+                    }
+                    else
+                    {
+                        reader.Object(d, field, "shape", "center", "radius");
+                        scene.Drains.Add(Drain.Sphere(center, (float)reader.Number(Required(reader, d, field, "radius"), field + ".radius")));
+                    }
+                }
+            }
+        }
+
+        static Emitter ReadEmitter(Reader reader, JsonElement e, string field, float spacing)
+        {
+            string shape = Shape(reader, e, field, "nozzle", "box");
+            Vector3 center = reader.Vector(Required(reader, e, field, "center"), field + ".center");
+            Emitter emitter;
+            if (shape == "nozzle")
+            {
+                reader.Object(e, field, "shape", "center", "direction", "radius", "speed", "rate", "volumeFlow", "start", "end");
+                emitter = Emitter.Nozzle(center, reader.Vector(Required(reader, e, field, "direction"), field + ".direction"),
+                    (float)reader.Number(Required(reader, e, field, "radius"), field + ".radius"),
+                    (float)reader.Number(Required(reader, e, field, "speed"), field + ".speed"), 0);
+            }
+            else
+            {
+                reader.Object(e, field, "shape", "center", "size", "velocity", "rate", "volumeFlow", "start", "end");
+                Vector3 velocity = e.TryGetProperty("velocity", out JsonElement v) ? reader.Vector(v, field + ".velocity") : Vector3.Zero;
+                emitter = Emitter.Box(center, reader.Vector(Required(reader, e, field, "size"), field + ".size"), velocity, 0);
+            }
+
+            bool hasRate = e.TryGetProperty("rate", out JsonElement rate), hasFlow = e.TryGetProperty("volumeFlow", out JsonElement flow);
+            if (hasRate && hasFlow)
+                throw new UsageException($"{reader.Where}: '{field}' has both 'rate' and 'volumeFlow': give one");
+            if (hasRate)
+                emitter.Rate = (float)reader.Number(rate, field + ".rate");
+            else if (hasFlow)
+                emitter.Rate = Emitter.RateOfVolumeFlow((float)reader.Number(flow, field + ".volumeFlow"), spacing);
+            else if (shape == "nozzle" && emitter.Speed > 0 && emitter.Radius >= 0)
+                emitter.Rate = (float)Emitter.MaxNozzleRate(emitter.Points(spacing).Count, emitter.Speed, spacing);
+            else
+                throw new UsageException($"{reader.Where}: '{field}' needs 'rate' (particles/s) or 'volumeFlow' (m^3/s)");
+
+            if (e.TryGetProperty("start", out JsonElement start)) emitter.Start = (float)reader.Number(start, field + ".start");
+            if (e.TryGetProperty("end", out JsonElement end)) emitter.End = (float)reader.Number(end, field + ".end");
+            return emitter;
+        }
+
+        static string Shape(Reader reader, JsonElement e, string field, params string[] shapes)
+        {
+            if (e.ValueKind != JsonValueKind.Object)
+                throw new UsageException($"{reader.Where}: '{field}' must be an object, not {e.ValueKind}");
+            string shape = reader.String(Required(reader, e, field, "shape"), field + ".shape");
+            if (System.Array.IndexOf(shapes, shape) < 0)
+                throw new UsageException($"{reader.Where}: '{field}.shape' = '{shape}': must be \"{string.Join("\" or \"", shapes)}\"");
+            return shape;
+        }
+
+        static JsonElement Required(Reader reader, JsonElement e, string field, string name)
+        {
+            if (!e.TryGetProperty(name, out JsonElement value))
+                throw new UsageException($"{reader.Where}: '{field}.{name}' is required");
+            return value;
         }
 
         static void ReadCamera(Reader reader, JsonElement e, CameraBlock c)

@@ -19,6 +19,9 @@ namespace Rill.Sph.Host.Cli
 
         public string SceneName;
         public int Particles;
+        /// <summary>With emitters or drains: the capacity, the live count at the end, and what came and went.</summary>
+        public int Capacity, FinalParticles;
+        public long Emitted, Drained, EmissionsSkipped;
         public long Steps;
         public double SimulatedSeconds;
         public double WallSeconds;
@@ -85,6 +88,11 @@ namespace Rill.Sph.Host.Cli
             result.Iterations = solver.MeanIterations;
             result.KernelMillisecondsPerStep = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / Math.Max(result.Steps, 1));
             result.FinalState = solver.ReadState();
+            result.Capacity = solver.Capacity;
+            result.FinalParticles = solver.ParticleCount;
+            result.Emitted = solver.Emitted;
+            result.Drained = solver.Drained;
+            result.EmissionsSkipped = solver.EmissionsSkipped;
             result.Final = FluidDiagnostics.Measure(result.FinalState, settings, solver.Container);
             return result;
         }

@@ -60,6 +60,7 @@ namespace Rill.Sph.Host.Validation
                 dfsphEnergy.RelativeDrift <= 0.01) { Kind = CaseKind.Target, Data = { ["relativeDrift"] = dfsphEnergy.RelativeDrift } });
 
             foreach (CaseResult r in HardCaseRows(device)) Add(r);
+            foreach (CaseResult r in EmitterCases.Rows(device, size)) Add(r);
 
             if (sweep)
                 foreach (CaseResult r in Sweep.Run(device, outDir, stdout)) Add(r);

@@ -85,38 +85,43 @@ namespace Rill.Sph.Host.Vulkan
             }
         }
 
-        public void GetData<T>(T[] data) where T : unmanaged
+        public void GetData<T>(T[] data) where T : unmanaged => GetData(data, 0);
+
+        public void GetData<T>(T[] data, int first) where T : unmanaged
         {
-            ulong bytes = CheckLength<T>(data.Length);
+            if (first < 0) throw new ArgumentOutOfRangeException(nameof(first), first, "must be >= 0");
+            ulong offset = (ulong)first * (ulong)sizeof(T);
+            ulong bytes = CheckLength<T>(data.Length, offset);
             device.Flush();
+            device.Readbacks++;
             fixed (T* target = data)
             {
                 if (mapped != null)
-                    System.Buffer.MemoryCopy(mapped, target, bytes, bytes);
+                    System.Buffer.MemoryCopy(mapped + offset, target, bytes, bytes);
                 else
                     using (var staging = new VulkanBuffer(device, Kind, (int)((bytes + 3) / 4), 4, hostVisible: true))
                     {
-                        Copy(this, staging, bytes);
+                        Copy(this, staging, bytes, offset);
                         System.Buffer.MemoryCopy(staging.mapped, target, bytes, bytes);
                     }
             }
         }
 
-        void Copy(VulkanBuffer from, VulkanBuffer to, ulong bytes)
+        void Copy(VulkanBuffer from, VulkanBuffer to, ulong bytes, ulong fromOffset = 0)
         {
             CommandBuffer cb = device.BeginRecording();
-            var region = new BufferCopy(0, 0, bytes);
+            var region = new BufferCopy(fromOffset, 0, bytes);
             device.Vk.CmdCopyBuffer(cb, from.Handle, to.Handle, 1, &region);
             device.Barrier(cb);
             device.Flush();
         }
 
-        ulong CheckLength<T>(int length) where T : unmanaged
+        ulong CheckLength<T>(int length, ulong offset = 0) where T : unmanaged
         {
             if (disposed) throw new ObjectDisposedException(nameof(VulkanBuffer));
             ulong bytes = (ulong)length * (ulong)sizeof(T);
-            if (bytes > Size)
-                throw new ArgumentException($"{length} elements of {sizeof(T)} bytes do not fit a buffer of {Count} x {Stride} bytes");
+            if (offset + bytes > Size)
+                throw new ArgumentException($"{length} elements of {sizeof(T)} bytes from byte {offset} do not fit a buffer of {Count} x {Stride} bytes");
             return bytes;
         }
 

@@ -295,6 +295,9 @@ namespace Rill.Sph.Host.Vulkan
 
         internal void Forget(VulkanBuffer buffer) => liveBuffers.Remove(buffer);
 
+        /// <summary>GetData calls since the device opened: each one waits for the GPU.</summary>
+        public long Readbacks { get; internal set; }
+
         /// <summary>Buffers created by CreateBuffer and not yet disposed.</summary>
         public int LiveBufferCount => liveBuffers.Count;
 

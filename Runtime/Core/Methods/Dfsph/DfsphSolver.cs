@@ -39,7 +39,7 @@ namespace Rill.Sph.Core
             residualKernels = new[] { shader.FindKernel("ComputeDivergenceResidual"), shader.FindKernel("ComputeDensityResidual") };
             finishKernels = new[] { shader.FindKernel("FinishDivergenceIteration"), shader.FindKernel("FinishDensityIteration") };
 
-            int n = context.ParticleCount;
+            int n = context.Capacity;
             constants = context.Create(ComputeBufferKind.Constant, 1, Marshal.SizeOf<DfsphConstants>());
             factors = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
             boundaryTerms = context.Create(ComputeBufferKind.Structured, n, 16);
@@ -62,7 +62,7 @@ namespace Rill.Sph.Core
             // Without viscosity the viscosity pass is skipped, so what another method or an earlier viscosity
             // left in Forces would keep acting through PredictVelocity: clear it once.
             if (settings.Viscosity <= 0)
-                Context.Forces.SetData(new Vector4[Context.ParticleCount]);
+                Context.Forces.SetData(new Vector4[Context.Capacity]);
         }
 
         public override void Bind()

@@ -20,8 +20,8 @@ namespace Rill.Sph.Core
             pressureKernel = shader.FindKernel("ComputeForces");
             viscousKernel = shader.FindKernel("ComputeViscousForces");
             constants = context.Create(ComputeBufferKind.Constant, 1, Marshal.SizeOf<WcsphConstants>());
-            pressures = context.Create(ComputeBufferKind.Structured, context.ParticleCount, sizeof(float));
-            boundaryTerms = context.Create(ComputeBufferKind.Structured, context.ParticleCount, 16);
+            pressures = context.Create(ComputeBufferKind.Structured, context.Capacity, sizeof(float));
+            boundaryTerms = context.Create(ComputeBufferKind.Structured, context.Capacity, 16);
             ApplySettings(settings);
         }
 

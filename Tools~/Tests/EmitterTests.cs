@@ -1,0 +1,277 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Runtime.InteropServices;
+using NUnit.Framework;
+using Rill.Sph.Core;
+using Rill.Sph.Host.Validation;
+using Rill.Sph.Host.Vulkan;
+using Vector3 = System.Numerics.Vector3;
+using Vector4 = System.Numerics.Vector4;
+
+namespace Rill.Sph.Tests.Host
+{
+    /// <summary>Emitters and drains: the bookkeeping of a varying particle count, on the GPU solver.</summary>
+    public class EmitterTests
+    {
+        /// <summary>A nozzle pouring into a shallow pool that a drain in the floor empties; small enough to step a few hundred times.</summary>
+        public static FluidScene NozzleOverDrain(NeighbourSort sort = NeighbourSort.Counting)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.3f, 0.4f, 0.2f)), Seed = 3 };
+            scene.Settings.Sort = sort;
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.3f, 0.06f, 0.2f))));
+            // 5 points at 1 m/s: at most 250 particles/s.
+            scene.Emitters.Add(Emitter.Nozzle(new Vector3(0.1f, 0.3f, 0.1f), -Vector3.UnitY, 0.02f, 1f, 240f, 0.02f, 0.5f));
+            scene.Emitters.Add(Emitter.Box(new Vector3(0.22f, 0.3f, 0.1f), new Vector3(0.04f, 0.04f, 0.04f), new Vector3(0, -0.5f, 0), 100f, 0.1f));
+            scene.Drains.Add(Drain.Box(new Vector3(0.22f, 0.02f, 0.1f), new Vector3(0.1f, 0.04f, 0.1f)));
+            scene.Drains.Add(Drain.Sphere(new Vector3(0.05f, 0.0f, 0.05f), 0.04f));
+            scene.Capacity = 2000;
+            return scene;
+        }
+
+        /// <summary>
+        /// Live count = initial + emitted - drained after every step, seen in the particles themselves (new ids are the
+        /// emitted, ids gone the drained, none twice, none back) and in the schedules; validate runs it for 10,000 steps.
+        /// </summary>
+        [TestCase(NeighbourSort.Counting, EmitterCases.SmallAccountingSteps)]
+        [TestCase(NeighbourSort.Bitonic, EmitterCases.SmallAccountingSteps / 2)]
+        public void TheLiveCountIsInitialPlusEmittedMinusDrained(NeighbourSort sort, int steps)
+        {
+            EmitterCases.AccountingResult a = EmitterCases.Accounting(Gpu.Device, steps, sort);
+            TestContext.Progress.WriteLine($"{sort}: {a.Steps} steps to {a.SimulatedSeconds:0.000} s: {a.Initial} + {a.Emitted} - {a.Drained} = {a.FinalLive}, live {a.MinLive}..{a.MaxLive}");
+            Assert.That(a.FirstMismatch, Is.Null);
+            Assert.That(a.Emitted, Is.GreaterThan(50));
+            Assert.That(a.Drained, Is.GreaterThan(a.Initial / 4), "the drains should empty part of the pool");
+            Assert.That(a.Skipped, Is.Zero);
+        }
+
+        /// <summary>
+        /// Every particle inside a drain when a substep starts is gone after it, and no other: the first sort sees
+        /// the initial positions, so exactly those inside go; later, every one a substep started inside goes.
+        /// </summary>
+        [Test]
+        public void DrainedParticlesAreGone()
+        {
+            FluidScene scene = NozzleOverDrain();
+            scene.Emitters.Clear();
+            scene.Capacity = 0;
+            bool InADrain(Vector4 p) => scene.Drains.Any(d => d.Contains(new Vector3(p.X, p.Y, p.Z)));
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            ParticleState before = solver.ReadState();
+            for (int step = 0; step < 20; step++)
+            {
+                var inside = new HashSet<uint>(Enumerable.Range(0, before.Count).Where(i => InADrain(before.Positions[i])).Select(i => before.Ids[i]));
+                long drained = solver.Drained;
+                solver.Step();
+                ParticleState after = solver.ReadState();
+                Assert.That(solver.Drained - drained, Is.EqualTo(inside.Count), $"step {step}");
+                Assert.That(after.Ids.Where(inside.Contains), Is.Empty, $"step {step}: particles that were in a drain");
+                Assert.That(after.Count, Is.EqualTo(before.Count - inside.Count));
+                before = after;
+            }
+            Assert.That(solver.Drained, Is.GreaterThan(0));
+        }
+
+        /// <summary>
+        /// The mass that crosses a plane a few spacings below a nozzle per second, once the jet is through it, is
+        /// rate x particle mass within 2 %: the particles leave at the rate and none goes back.
+        /// </summary>
+        [TestCase(PressureMethod.Dfsph, 1f)]
+        [TestCase(PressureMethod.Muller2003, 0.6f)]
+        public void MassFlowThroughANozzleIsTheRate(PressureMethod method, float rateShare)
+        {
+            EmitterCases.FlowResult f = EmitterCases.NozzleFlow(Gpu.Device, method, rateShare, 0.15, 0.45);
+            TestContext.Progress.WriteLine($"{method}: {f.MeasuredKgPerSecond:0.0000} kg/s through the plane, rate x mass {f.ExpectedKgPerSecond:0.0000} kg/s, {100 * f.RelativeError:+0.00;-0.00} %, {f.Crossed} particles");
+            Assert.That(Math.Abs(f.RelativeError), Is.LessThanOrEqualTo(EmitterCases.FlowLimit));
+            Assert.That(f.Crossed, Is.GreaterThan(100));
+        }
+
+        /// <summary>Both sorts give the same order (the counting sort is stable), so a run with emitters and drains is the same under either.</summary>
+        [Test]
+        public void BothSortsGiveTheSameRun()
+        {
+            using var counting = new FluidSolver(Gpu.Device, NozzleOverDrain(NeighbourSort.Counting));
+            using var bitonic = new FluidSolver(Gpu.Device, NozzleOverDrain(NeighbourSort.Bitonic));
+            counting.Step(60);
+            bitonic.Step(60);
+            Assert.That(counting.Drained, Is.GreaterThan(0));
+            Assert.That(bitonic.ParticleCount, Is.EqualTo(counting.ParticleCount));
+            Assert.That(bitonic.Drained, Is.EqualTo(counting.Drained));
+            ParticleState a = counting.ReadState(), b = bitonic.ReadState();
+            Assert.That(b.Ids, Is.EqualTo(a.Ids));
+            for (int i = 0; i < a.Count; i++)
+                Assert.That((b.Positions[i] - a.Positions[i]).Length(), Is.LessThan(1e-5f), $"particle {a.Ids[i]}");
+        }
+
+        /// <summary>
+        /// A scene without emitters and drains pays nothing for them: no emitting or draining kernel, and no
+        /// readback a fixed-step Muller2003 substep would not make (it makes none). With them, both appear.
+        /// </summary>
+        [Test]
+        public void ASceneWithNeitherDispatchesNothingNew()
+        {
+            FluidScene plain = TestScenes.SettlingBlock();
+            Assert.That(plain.Settings.AdaptiveTimeStep, Is.False);
+            var (kernels, readbacks) = CountWork(plain);
+            Assert.That(kernels.Keys.Where(k => k.StartsWith("Emitters.") || k.EndsWith("Draining")), Is.Empty);
+            Assert.That(readbacks, Is.Zero, "readbacks in 10 fixed-step Muller2003 substeps");
+
+            FluidScene busy = plain.Clone();
+            busy.Emitters.Add(Emitter.Box(new Vector3(0.12f, 0.25f, 0.12f), new Vector3(0.04f, 0.04f, 0.04f), Vector3.Zero, 800f, 0, 0.05f));
+            busy.Drains.Add(Drain.Sphere(new Vector3(0.2f, 0.05f, 0.2f), 0.03f));
+            var (busyKernels, busyReadbacks) = CountWork(busy);
+            Assert.That(busyKernels.Keys, Has.Some.EqualTo("Emitters.EmitParticles").And.Some.EqualTo("CountingSort.CountCellsDraining"));
+            Assert.That(busyReadbacks, Is.EqualTo(10), "one live-count readback per substep with a drain");
+            Assert.That(busyKernels.Values.Sum() - kernels.Values.Sum(), Is.EqualTo(busyKernels["Emitters.EmitParticles"]), "the emitter's is the only extra dispatch");
+        }
+
+        static (Dictionary<string, int> kernels, long readbacks) CountWork(FluidScene scene)
+        {
+            var device = new CountingDevice(Gpu.Device);
+            using var solver = new FluidSolver(device, scene);
+            device.Dispatches.Clear();
+            long before = Gpu.Device.Readbacks;
+            solver.Step(10);
+            return (device.Dispatches, Gpu.Device.Readbacks - before);
+        }
+
+        [Test]
+        public void ParticlesPastTheCapacityAreSkippedAndCounted()
+        {
+            FluidScene scene = NozzleOverDrain();
+            scene.Drains.Clear();
+            scene.Drains.Add(Drain.Sphere(new Vector3(0.29f, 0.39f, 0.19f), 0.005f));
+            int initial = (int)ParticleLattice.Count(scene);
+            scene.Capacity = initial + 30;
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            solver.Step(40);
+            Assert.That(solver.ParticleCount, Is.EqualTo(scene.Capacity));
+            Assert.That(solver.Emitted, Is.EqualTo(30));
+            Assert.That(solver.EmissionsSkipped, Is.GreaterThan(0));
+            Assert.That(solver.ReadState().Ids.Distinct().Count(), Is.EqualTo(scene.Capacity));
+        }
+
+        /// <summary>
+        /// Each emitted particle leaves its lattice point at the emitter's velocity from the moment it was due, so
+        /// without gravity it is where that motion puts it, on a line through its point, a spacing from the others.
+        /// </summary>
+        [Test]
+        public void EmittedParticlesStartOnTheLatticeWithTheEmitterVelocity()
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.4f, 0.4f, 0.4f)) };
+            scene.Settings.Gravity = Vector3.Zero;
+            Vector3 direction = Vector3.Normalize(new Vector3(1, 1, 0));
+            const float Speed = 0.5f, Rate = 200f;
+            var nozzle = Emitter.Nozzle(new Vector3(0.1f, 0.1f, 0.2f), direction, 0.03f, Speed, Rate, 0, 0.1f);
+            scene.Emitters.Add(nozzle);
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            solver.Step(32);
+            ParticleState state = solver.ReadState();
+            Assert.That(solver.SimulatedTime, Is.GreaterThan(0.1));
+            Assert.That(state.Count, Is.EqualTo(20), "the window's 0.1 s at 200 particles/s: two layers and two more");
+            List<Vector3> points = nozzle.Points(scene.Settings.ParticleSpacing);
+            Assert.That(points.Count, Is.EqualTo(9));
+            float s = scene.Settings.ParticleSpacing;
+            for (int i = 0; i < state.Count; i++)
+            {
+                var x = new Vector3(state.Positions[i].X, state.Positions[i].Y, state.Positions[i].Z);
+                uint q = state.Ids[i];
+                Vector3 offset = x - points[(int)(q % points.Count)];
+                float along = Vector3.Dot(offset, direction);
+                double travelled = Speed * (solver.SimulatedTime - (q + 1) / Rate);
+                Assert.That((offset - along * direction).Length(), Is.LessThan(0.01f * s), $"particle {q} across the jet");
+                Assert.That(along, Is.EqualTo(travelled).Within(0.01 * s), $"particle {q} along the jet");
+                Vector3 v = new Vector3(state.Velocities[i].X, state.Velocities[i].Y, state.Velocities[i].Z);
+                Assert.That((v - Speed * direction).Length(), Is.LessThan(1e-3f * Speed), $"particle {q}'s velocity");
+            }
+            for (int i = 0; i < state.Count; i++)
+                for (int j = i + 1; j < state.Count; j++)
+                    Assert.That((state.Positions[i] - state.Positions[j]).Length(), Is.GreaterThan(0.7f * s), $"particles {state.Ids[i]} and {state.Ids[j]}");
+        }
+
+        [Test]
+        public void TheBurstSolverRefusesEmittersAndDrains()
+        {
+            var e = Assert.Throws<FluidSettingsException>(() => new BurstFluidSolver(NozzleOverDrain()));
+            Assert.That(e.Problems.Select(p => p.Parameter), Is.EquivalentTo(new[] { "Emitters", "Drains" }));
+            Assert.That(e.Message, Does.Contain("Compute Shaders backend"));
+        }
+
+        /// <summary>The C# mirrors of the emitter and drain structs against SPIR-V reflection: cbuffer offsets, buffer strides.</summary>
+        [TestCase("CountingSort", "CountCellsDraining")]
+        [TestCase("NeighbourGrid", "ComputeCellKeysDraining")]
+        public void TheDrainLayoutsEqualSpirvReflection(string shader, string kernel)
+        {
+            var compiled = (VulkanComputeShader)Gpu.Device.LoadShader(shader);
+            SpirvReflection reflection = compiled.Reflect(compiled.FindKernel(kernel));
+            SpirvBinding block = reflection.Bindings.Single(b => b.Name == "DrainConstants");
+            var fields = typeof(DrainConstants).GetFields().Where(f => !f.IsStatic).Select(f => (int)Marshal.OffsetOf<DrainConstants>(f.Name)).ToList();
+            Assert.That(block.Members.Select(m => m.offset), Is.EqualTo(fields));
+            Assert.That(block.Members[0].name, Is.EqualTo(nameof(DrainConstants.DrainCount)));
+            Assert.That(reflection.Bindings.Single(b => b.Name == "DrainVolumes").ArrayStride, Is.EqualTo(Marshal.SizeOf<DrainVolume>()));
+            Assert.That(Marshal.SizeOf<DrainConstants>() % 16, Is.EqualTo(0));
+        }
+
+        [Test]
+        public void TheEmissionBatchStrideEqualsSpirvReflection()
+        {
+            var compiled = (VulkanComputeShader)Gpu.Device.LoadShader("Emitters");
+            SpirvReflection reflection = compiled.Reflect(compiled.FindKernel("EmitParticles"));
+            Assert.That(reflection.Bindings.Single(b => b.Name == "EmissionBatches").ArrayStride, Is.EqualTo(Marshal.SizeOf<EmissionBatch>()));
+            Assert.That(reflection.Bindings.Single(b => b.Name == "EmitterPoints").ArrayStride, Is.EqualTo(16));
+            Assert.That(Marshal.SizeOf<EmissionBatch>() % 16, Is.EqualTo(0));
+        }
+
+        /// <summary>Passes everything to the device and counts dispatches per shader.kernel.</summary>
+        sealed class CountingDevice : IComputeDevice
+        {
+            readonly IComputeDevice device;
+            public readonly Dictionary<string, int> Dispatches = new Dictionary<string, int>();
+
+            public CountingDevice(IComputeDevice device) => this.device = device;
+
+            public string Name => device.Name;
+
+            public IComputeShader LoadShader(string name) => new CountingShader(device.LoadShader(name), Dispatches);
+
+            public IComputeBuffer CreateBuffer(ComputeBufferKind kind, int count, int stride) => device.CreateBuffer(kind, count, stride);
+
+            // The shared device outlives this view of it.
+            public void Dispose() { }
+        }
+
+        sealed class CountingShader : IComputeShader
+        {
+            readonly IComputeShader shader;
+            readonly Dictionary<string, int> dispatches;
+            readonly Dictionary<int, string> names = new Dictionary<int, string>();
+
+            public CountingShader(IComputeShader shader, Dictionary<string, int> dispatches)
+            {
+                this.shader = shader;
+                this.dispatches = dispatches;
+            }
+
+            public string Name => shader.Name;
+
+            public int FindKernel(string name)
+            {
+                int kernel = shader.FindKernel(name);
+                names[kernel] = $"{Name}.{name}";
+                return kernel;
+            }
+
+            public int GetThreadGroupSizeX(int kernel) => shader.GetThreadGroupSizeX(kernel);
+            public void SetBuffer(int kernel, string name, IComputeBuffer buffer) => shader.SetBuffer(kernel, name, buffer);
+            public void SetConstantBuffer(string name, IComputeBuffer buffer) => shader.SetConstantBuffer(name, buffer);
+            public void SetInt(string name, int value) => shader.SetInt(name, value);
+
+            public void Dispatch(int kernel, int groupsX, int groupsY, int groupsZ)
+            {
+                dispatches.TryGetValue(names[kernel], out int n);
+                dispatches[names[kernel]] = n + 1;
+                shader.Dispatch(kernel, groupsX, groupsY, groupsZ);
+            }
+        }
+    }
+}
