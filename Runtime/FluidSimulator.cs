@@ -16,7 +16,7 @@ namespace Rill.Sph
     public sealed class FluidSimulator : MonoBehaviour
     {
         /// <summary>The .compute assets the GPU solver loads, by asset name.</summary>
-        public static readonly string[] ShaderNames = { "CountingSort", "NeighbourGrid", "Density", "Forces", "Wcsph", "Dfsph", "Viscosity", "Integrate", "TimeStep" };
+        public static readonly string[] ShaderNames = { "CountingSort", "NeighbourGrid", "Density", "Forces", "Wcsph", "Dfsph", "Viscosity", "Integrate", "TimeStep", "Emitters" };
 
         [Tooltip("The fluid's parameters. Empty uses the defaults (the Water preset).")]
         [SerializeField] FluidSettingsAsset settings;
@@ -36,12 +36,15 @@ namespace Rill.Sph
         [Tooltip("Automatic runs the compute shaders where the platform supports them and the Burst solver elsewhere.")]
         [SerializeField] FluidBackend backend = FluidBackend.Automatic;
 
+        [Tooltip("Emitters and drains: the most particles alive at once. 0 takes the block plus all the child emitters emit; an emitter that never stops needs a number here and a drain.")]
+        [SerializeField, Min(0)] int capacity = 0;
+
         [Tooltip("At most this many substeps per frame; real time needs 1 / (frame rate × time step), e.g. 42 at 60 Hz and 0.4 ms. Beyond the cap the fluid runs in slow motion instead of stalling the game.")]
         [SerializeField, Range(1, 128)] int maxSubstepsPerFrame = 32;
 
         IFluidSolver solver;
         bool built;
-        (Vector3 box, Vector3 min, Vector3 max, float jitter, uint seed, float spacing, FluidBackend backend) builtFrom;
+        (Vector3 box, Vector3 min, Vector3 max, float jitter, uint seed, float spacing, FluidBackend backend, int capacity) builtFrom;
         FluidSettingsAsset appliedAsset;
         FluidSettings applied, running;
         Quaternion appliedRotation;
@@ -184,14 +187,20 @@ namespace Rill.Sph
                 Settings = InBoxFrame(applied),
             };
             scene.Blocks.Add(new FluidBlock(new Box(new System.Numerics.Vector3(lo.x, lo.y, lo.z), new System.Numerics.Vector3(hi.x, hi.y, hi.z))));
+            // Collected once here, when the particles are built: a frame pays nothing for them.
+            foreach (FluidEmitter emitter in GetComponentsInChildren<FluidEmitter>())
+                scene.Emitters.Add(emitter.InBoxOf(this, scene.Settings.ParticleSpacing));
+            foreach (FluidDrain drain in GetComponentsInChildren<FluidDrain>())
+                scene.Drains.Add(drain.InBoxOf(this));
+            scene.Capacity = capacity;
             return scene;
         }
 
         // What the particles were built from: a change of any of these refills the box.
-        (Vector3, Vector3, Vector3, float, uint, float, FluidBackend) Describe()
+        (Vector3, Vector3, Vector3, float, uint, float, FluidBackend, int) Describe()
         {
             float spacing = settings != null ? settings.particleSpacing : DefaultSpacing;
-            return (BoxSize, fluidMin, fluidMax, jitter, seed, spacing, ChooseBackend());
+            return (BoxSize, fluidMin, fluidMax, jitter, seed, spacing, ChooseBackend(), capacity);
         }
 
         static readonly float DefaultSpacing = new FluidSettings().ParticleSpacing;
@@ -235,6 +244,12 @@ namespace Rill.Sph
                 solver = ChooseBackend() == FluidBackend.ComputeShaders
                     ? new ComputeShaderSolver(scene, RequireShaders())
                     : (IFluidSolver)new BurstSolver(scene);
+            }
+            // The Burst solver refuses emitters and drains: named like any invalid setting.
+            catch (FluidSettingsException e)
+            {
+                Report(e.Problems);
+                return;
             }
             // ArgumentException: Unity refuses a buffer, e.g. one larger than SystemInfo.maxGraphicsBufferSize.
             catch (Exception e) when (e is InvalidOperationException || e is ArgumentException)

@@ -137,6 +137,58 @@ namespace Rill.Sph.Tests.Host
             Assert.That(stderr, Does.Contain(message));
         }
 
+        // Emitters and drains: each bad value is named with its field.
+        [TestCase("\"emitters\": [ { \"shape\": \"hose\", \"center\": [0.2, 0.2, 0.2] } ]", "'emitters[0].shape' = 'hose': must be \"nozzle\" or \"box\"")]
+        [TestCase("\"emitters\": [ { \"shape\": \"nozzle\", \"center\": [0.2, 0.2, 0.2], \"radius\": 0.02, \"speed\": 1 } ]", "'emitters[0].direction' is required")]
+        [TestCase("\"emitters\": [ { \"shape\": \"nozzle\", \"center\": [0.2, 0.3, 0.2], \"direction\": [0, -1, 0], \"radius\": 0.02, \"speed\": 1, \"rate\": 900, \"end\": 1 } ]", "Emitters[0].Rate = 900: must be at most 250 particles/s")]
+        [TestCase("\"emitters\": [ { \"shape\": \"nozzle\", \"center\": [0.2, 0.3, 0.2], \"direction\": [0, -1, 0], \"radius\": 0.02, \"speed\": 1, \"rate\": 100, \"volumeFlow\": 1e-4 } ]", "both 'rate' and 'volumeFlow'")]
+        [TestCase("\"emitters\": [ { \"shape\": \"box\", \"center\": [0.2, 0.3, 0.2], \"size\": [0.04, 0.04, 0.04] } ]", "'emitters[0]' needs 'rate' (particles/s) or 'volumeFlow'")]
+        [TestCase("\"emitters\": [ { \"shape\": \"box\", \"center\": [0.2, 0.3, 0.2], \"size\": [0.04, 0.04, 0.04], \"rate\": 10, \"speed\": 2 } ]", "unknown field 'speed' in 'emitters[0]'")]
+        [TestCase("\"emitters\": [ { \"shape\": \"box\", \"center\": [0.2, 0.3, 0.2], \"size\": [0.04, 0.04, 0.04], \"rate\": 10, \"start\": -1, \"end\": 2 } ]", "Emitters[0].Start = -1")]
+        [TestCase("\"emitters\": [ { \"shape\": \"box\", \"center\": [0.2, 0.3, 0.2], \"size\": [0.04, 0.04, 0.04], \"rate\": 10 } ]", "Capacity = 0")]
+        [TestCase("\"capacity\": 100, \"emitters\": [ { \"shape\": \"box\", \"center\": [0.2, 0.3, 0.2], \"size\": [0.04, 0.04, 0.04], \"rate\": 10, \"end\": 1 } ]", "Capacity = 100: must be at least the initial particle count (125)")]
+        [TestCase("\"capacity\": -5", "'capacity' must be an integer")]
+        [TestCase("\"drains\": [ { \"shape\": \"sphere\", \"center\": [0.2, 0.2, 0.2] } ]", "'drains[0].radius' is required")]
+        [TestCase("\"drains\": [ { \"shape\": \"sphere\", \"center\": [0.2, 0.2, 0.2], \"radius\": -1 } ]", "Drains[0].Radius = -1")]
+        [TestCase("\"drains\": [ { \"shape\": \"box\", \"center\": [0.2, 0.2, 0.2], \"size\": [0.1, 0.1, 0.1], \"radius\": 1 } ]", "unknown field 'radius' in 'drains[0]'")]
+        public void AnInvalidEmitterOrDrainExitsWithTwoAndNamesTheProblem(string field, string message)
+        {
+            var (code, _, stderr) = Rill("run", SceneFile(Valid.Replace("\"settings\"", field + ",\n  \"settings\"")), "--out", dir);
+            Assert.That(code, Is.EqualTo(2));
+            Assert.That(stderr, Does.Contain(message));
+        }
+
+        [Test]
+        public void RunReportsTheParticlesThatCameAndWent()
+        {
+            string scene = SceneFile(Valid.Replace("\"settings\"",
+                "\"emitters\": [ { \"shape\": \"nozzle\", \"center\": [0.2, 0.3, 0.2], \"direction\": [0, -1, 0], \"radius\": 0.02, \"speed\": 1, \"end\": 0.02 } ],\n" +
+                "  \"drains\": [ { \"shape\": \"box\", \"center\": [0.05, 0.05, 0.05], \"size\": [0.04, 0.04, 0.04] } ],\n  \"settings\""));
+            var (code, stdout, stderr) = Rill("run", scene, "--steps", "60", "--out", dir, "--dump");
+            Assert.That(code, Is.EqualTo(0), stderr);
+            using var report = JsonDocument.Parse(File.ReadAllText(Path.Combine(dir, "report.json")));
+            JsonElement flow = report.RootElement.GetProperty("particleFlow");
+            // The nozzle's default rate is its most, 5 points every spacing / speed: 250 particles/s for 0.02 s.
+            Assert.That(flow.GetProperty("emitted").GetInt32(), Is.EqualTo(5));
+            Assert.That(flow.GetProperty("capacity").GetInt32(), Is.EqualTo(130));
+            int drained = flow.GetProperty("drained").GetInt32(), live = flow.GetProperty("finalParticles").GetInt32();
+            Assert.That(drained, Is.GreaterThanOrEqualTo(8), "at least the 2 x 2 x 2 lattice points in the drain at the start");
+            Assert.That(live, Is.EqualTo(125 + 5 - drained));
+            Assert.That(stdout, Does.Contain($"particles: 125 at the start + 5 emitted - {drained} drained = {live} of capacity 130"));
+            string[] csv = File.ReadAllLines(Path.Combine(dir, "particles.csv"));
+            Assert.That(csv.Length, Is.EqualTo(1 + live));
+            Assert.That(csv[^1], Does.StartWith("129,"), "the last emitted particle's id");
+        }
+
+        [Test]
+        public void TheFountainSampleIsAValidScene()
+        {
+            var sample = global::Rill.Sph.Host.Cli.SceneFile.Load(Path.Combine(PackageRoot.Path, "Samples~/Fountain/fountain.json"));
+            Assert.That(sample.Scene.Emitters, Has.Count.EqualTo(1));
+            Assert.That(sample.Scene.Drains, Has.Count.EqualTo(1));
+            Assert.That(sample.Scene.ResolvedCapacity(), Is.EqualTo(2400 + 2000));
+        }
+
         [Test]
         public void TheDamBreakSampleIsAValidScene()
         {

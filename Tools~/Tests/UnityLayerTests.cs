@@ -76,7 +76,7 @@ namespace Rill.Sph.Tests.Host
                 Assert.That(File.ReadAllText(file), Does.Not.Contain("computeShaders:"), Path.GetRelativePath(Root, file));
         }
 
-        // Every method; both sorts, viscous and inviscid, fixed and adaptive steps: every kernel FluidSolver can dispatch.
+        // Every method; both sorts, viscous and inviscid, fixed and adaptive steps, emitters and drains: every kernel FluidSolver can dispatch.
         static IEnumerable<FluidScene> ScenesUsingEveryPass()
         {
             foreach (PressureMethod method in new[] { PressureMethod.Wcsph, PressureMethod.Dfsph })
@@ -96,6 +96,11 @@ namespace Rill.Sph.Tests.Host
                 scene.Settings.Viscosity = adaptive ? 0 : scene.Settings.Viscosity;
                 yield return scene;
             }
+            var flowing = new FluidScene { Container = new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.2f, 0.2f, 0.2f)), Settings = FluidSettings.Water() };
+            flowing.Blocks.Add(new FluidBlock(new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.1f, 0.1f, 0.1f))));
+            flowing.Emitters.Add(Emitter.Nozzle(new System.Numerics.Vector3(0.1f, 0.15f, 0.1f), -System.Numerics.Vector3.UnitY, 0.02f, 1f, 200f, 0, 1f));
+            flowing.Drains.Add(Drain.Sphere(new System.Numerics.Vector3(0.02f, 0.02f, 0.02f), 0.03f));
+            yield return flowing;
         }
 
         // Shaders are found by name anywhere under Runtime/Shaders, as Unity and the host compiler find them.

@@ -51,13 +51,14 @@ namespace Rill.Sph.Core
 
         /// <summary>
         /// How many particles are due by simulated time t: particle q (from 0) is due at Start + (q + 1) / Rate,
-        /// and none after End. Double precision, so that the count of a long run is exact.
+        /// and none after End. Double precision, so that the count of a long run is exact; the product is nudged up
+        /// by a millionth, so that a window a float holds as 0.0199999996 s still counts the particle due at 0.02 s.
         /// </summary>
         public long DueBy(double t)
         {
             double until = Math.Min(t, End);
             if (!(until > Start)) return 0;
-            return (long)Math.Floor((until - Start) * (double)Rate);
+            return (long)Math.Floor((until - Start) * (double)Rate * (1 + 1e-6));
         }
 
         /// <summary>Everything the emitter emits over its window; long.MaxValue when End is infinite.</summary>

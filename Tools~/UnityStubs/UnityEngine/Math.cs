@@ -53,6 +53,7 @@ namespace UnityEngine
     // Color.html
     public struct Color
     {
+        public float r, g, b, a;
         public Color(float r, float g, float b) => throw null;
         public Color(float r, float g, float b, float a) => throw null;
     }
@@ -68,6 +69,7 @@ namespace UnityEngine
     {
         public const float PI = 3.14159274F;
         public static float Sqrt(float f) => throw null;
+        public static float Max(float a, float b) => throw null;
     }
 
     // Rect.html

@@ -21,6 +21,8 @@ namespace UnityEngine
     {
         public Transform transform => throw null;
         public T GetComponent<T>() => throw null;
+        public T[] GetComponentsInChildren<T>() => throw null;
+        public T GetComponentInParent<T>() => throw null;
     }
 
     // Behaviour.html

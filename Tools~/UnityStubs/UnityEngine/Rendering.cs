@@ -125,5 +125,7 @@ namespace UnityEngine
         public static Matrix4x4 matrix { get => throw null; set => throw null; }
         public static void DrawWireCube(Vector3 center, Vector3 size) => throw null;
         public static void DrawCube(Vector3 center, Vector3 size) => throw null;
+        public static void DrawLine(Vector3 from, Vector3 to) => throw null;
+        public static void DrawWireSphere(Vector3 center, float radius) => throw null;
     }
 }
