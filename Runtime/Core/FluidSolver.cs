@@ -9,6 +9,8 @@ namespace Rill.Sph.Core
     /// then the pressure method's passes around the shared ones (non-pressure forces, the clock, the
     /// integrator with its counted safety clamp). The method is Settings.Method (Documentation~/methods.md).
     /// The particle state stays in the order of the last sort; Ids says which particle is where.
+    /// With emitters and drains (Documentation~/emitters-and-drains.md) the live count varies below
+    /// the capacity: emitters append before the sort, and the sort leaves out the drained particles.
     /// </summary>
     public sealed class FluidSolver : IDisposable
     {
@@ -18,6 +20,10 @@ namespace Rill.Sph.Core
         readonly List<IComputeBuffer> owned = new List<IComputeBuffer>();
         readonly ParticleBuffers particles;
         readonly SubstepContext context;
+        readonly FluidConstants[] constantValues = new FluidConstants[1];
+        readonly ParticleEmission emission;
+        readonly DrainVolumes drains;
+        readonly uint[] liveCount = new uint[1];
 
         IComputeShader neighbourStats;
         IComputeBuffer neighbourCounts;
@@ -40,7 +46,8 @@ namespace Rill.Sph.Core
             grid = new CellGrid(Container, settings.SmoothingRadius);
 
             List<FluidParticle> initial = ParticleLattice.Fill(scene);
-            int n = ParticleCount = initial.Count;
+            int n = initial.Count;
+            int capacity = Capacity = scene.ResolvedCapacity();
 
             // A device can refuse a shader or a buffer halfway; nothing created so far may leak.
             try
@@ -48,18 +55,19 @@ namespace Rill.Sph.Core
                 particles = new ParticleBuffers
                 {
                     Count = n,
-                    Positions = Create(ComputeBufferKind.Structured, n, Float4),
-                    Velocities = Create(ComputeBufferKind.Structured, n, Float4),
-                    Ids = Create(ComputeBufferKind.Structured, n, sizeof(uint)),
-                    SortedPositions = Create(ComputeBufferKind.Structured, n, Float4),
-                    SortedVelocities = Create(ComputeBufferKind.Structured, n, Float4),
-                    SortedIds = Create(ComputeBufferKind.Structured, n, sizeof(uint)),
+                    Capacity = capacity,
+                    Positions = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    Velocities = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    Ids = Create(ComputeBufferKind.Structured, capacity, sizeof(uint)),
+                    SortedPositions = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    SortedVelocities = Create(ComputeBufferKind.Structured, capacity, Float4),
+                    SortedIds = Create(ComputeBufferKind.Structured, capacity, sizeof(uint)),
                     Constants = Create(ComputeBufferKind.Constant, 1, System.Runtime.InteropServices.Marshal.SizeOf<FluidConstants>()),
                 };
                 context = new SubstepContext(device, particles, owned)
                 {
-                    Densities = Create(ComputeBufferKind.Structured, n, sizeof(float)),
-                    Forces = Create(ComputeBufferKind.Structured, n, Float4),
+                    Densities = Create(ComputeBufferKind.Structured, capacity, sizeof(float)),
+                    Forces = Create(ComputeBufferKind.Structured, capacity, Float4),
                     Penetrations = Create(ComputeBufferKind.Structured, 4, sizeof(uint)),
                     Colliders = Create(ComputeBufferKind.Structured, scene.Colliders.Count * ColliderRecord.Float4s, Float4),
                 };
@@ -79,6 +87,12 @@ namespace Rill.Sph.Core
                 Ids.SetData(ids);
                 UploadColliders(scene.Colliders);
 
+                // Only a scene that has them creates them: without, no pass and no readback is added.
+                if (scene.Emitters.Count > 0)
+                    emission = new ParticleEmission(context, scene.Emitters, settings.ParticleSpacing, (uint)n);
+                if (scene.Drains.Count > 0)
+                    drains = new DrainVolumes(context, scene.Drains);
+
                 WriteConstants();
                 CreateMethod();
                 CreateSpatialSort();
@@ -90,7 +104,16 @@ namespace Rill.Sph.Core
             }
         }
 
-        public int ParticleCount { get; }
+        /// <summary>The live particles, in slots [0, ParticleCount) of every per-particle buffer.</summary>
+        public int ParticleCount => particles.Count;
+        /// <summary>The slots every per-particle buffer has: the most particles alive at once.</summary>
+        public int Capacity { get; }
+        /// <summary>Particles the emitters added since the start.</summary>
+        public long Emitted => emission?.Emitted ?? 0;
+        /// <summary>Particles due from the emitters that found the capacity full, since the start.</summary>
+        public long EmissionsSkipped => emission?.Skipped ?? 0;
+        /// <summary>Particles the drains removed since the start.</summary>
+        public long Drained { get; private set; }
         public Box Container { get; }
         public CellGrid Grid => grid;
         public FluidSettings Settings => settings.Clone();
@@ -135,8 +158,12 @@ namespace Rill.Sph.Core
             if (colliders.Count > FluidCollider.MaxColliders)
                 colliderProblems.Add(new SettingsProblem("colliders", colliders.Count.ToString(), $"at most {FluidCollider.MaxColliders}"));
             for (int i = 0; i < colliders.Count; i++)
+            {
                 if (!colliders[i].IsValid)
                     colliders[i].Validate($"colliders[{i}]", colliderProblems);
+                if (colliders[i].ReportsForce && settings.Method != PressureMethod.Dfsph)
+                    colliderProblems.Add(FluidCollider.ReportsForceProblem($"colliders[{i}]", settings.Method));
+            }
             if (colliderProblems.Count > 0)
                 throw new FluidSettingsException(colliderProblems.ToArray());
 
@@ -149,6 +176,20 @@ namespace Rill.Sph.Core
             }
             UploadColliders(colliders);
             WriteConstants();
+        }
+
+        /// <summary>
+        /// The impulse (N s) and angular impulse about its centre (N m s) the fluid gave each collider since the last
+        /// call, into arrays of at least ColliderCount entries; zeros for all when no collider ReportsForce. Waits for the GPU.
+        /// </summary>
+        public void ReadColliderImpulses(Vector3[] impulses, Vector3[] angularImpulses)
+        {
+            ThrowIfDisposed();
+            if (context.ColliderImpulses != null)
+                context.ColliderImpulses.Read(impulses, angularImpulses);
+            else
+                for (int k = 0; k < impulses.Length; k++)
+                    impulses[k] = angularImpulses[k] = Vector3.Zero;
         }
 
         /// <summary>The colliders where the GPU has carried them by now.</summary>
@@ -185,6 +226,9 @@ namespace Rill.Sph.Core
             if (problems.Count > 0)
                 throw new FluidSettingsException(problems);
 
+            if (context.ColliderImpulses != null && newSettings.Method != PressureMethod.Dfsph)
+                throw new FluidSettingsException(new[] { FluidCollider.ReportsForceProblem("colliders", newSettings.Method) });
+
             bool regrid = newSettings.SmoothingRadius != settings.SmoothingRadius || newSettings.Sort != settings.Sort;
             bool newMethod = newSettings.Method != settings.Method;
             settings = newSettings.Clone();
@@ -213,12 +257,35 @@ namespace Rill.Sph.Core
                 Bind();
             for (int s = 0; s < substeps; s++)
             {
-                spatialSort.Build();
-                method.Substep(settings);
-                if (!clocked)
-                    fixedStepTime += settings.TimeStep;
+                if (emission != null && !emission.Finished && emission.Emit(SimulatedTime) > 0)
+                    WriteCount();
                 StepCount++;
+                // No particle to move: the clock of a method that keeps it on the GPU would not advance.
+                if (particles.Count == 0)
+                {
+                    fixedStepTime += settings.TimeStep;
+                    continue;
+                }
+                spatialSort.Build();
+                if (drains != null)
+                    Drain();
+                if (particles.Count > 0)
+                    method.Substep(settings);
+                if (!clocked || particles.Count == 0)
+                    fixedStepTime += settings.TimeStep;
             }
+        }
+
+        // The sort left the drained particles out; how many it kept is the first slot past the last cell.
+        // This readback is the price of drains: one 4-byte wait per substep.
+        void Drain()
+        {
+            spatialSort.CellStarts.GetData(liveCount, grid.CellCount);
+            int live = (int)liveCount[0];
+            if (live == particles.Count) return;
+            Drained += particles.Count - live;
+            particles.Count = live;
+            WriteCount();
         }
 
         /// <summary>
@@ -247,7 +314,10 @@ namespace Rill.Sph.Core
             }
         }
 
-        /// <summary>Reads every particle back, indexed by id.</summary>
+        /// <summary>
+        /// Reads every live particle back, in the order of their ids (State.Ids). Without emitters and drains
+        /// the ids are 0 .. ParticleCount - 1, so entry i is particle i.
+        /// </summary>
         public ParticleState ReadState()
         {
             ThrowIfDisposed();
@@ -255,6 +325,10 @@ namespace Rill.Sph.Core
             var slots = new ParticleState(n);
             var ids = new uint[n];
             Ids.GetData(ids);
+            var order = new int[n];
+            for (int i = 0; i < n; i++)
+                order[i] = i;
+            Array.Sort((uint[])ids.Clone(), order);
             Positions.GetData(slots.Positions);
             Velocities.GetData(slots.Velocities);
             Densities.GetData(slots.Densities);
@@ -268,21 +342,23 @@ namespace Rill.Sph.Core
                 Penetrations = penetrations, SprayContacts = contacts,
                 ColliderPenetrations = colliderPenetrations, ColliderSprayContacts = colliderContacts,
             };
-            for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
             {
-                uint id = ids[i];
-                state.Positions[id] = slots.Positions[i];
-                state.Velocities[id] = slots.Velocities[i];
-                state.Densities[id] = slots.Densities[i];
-                state.Forces[id] = slots.Forces[i];
-                state.Pressures[id] = slots.Pressures[i];
+                int i = order[j];
+                state.Ids[j] = ids[i];
+                state.Positions[j] = slots.Positions[i];
+                state.Velocities[j] = slots.Velocities[i];
+                state.Densities[j] = slots.Densities[i];
+                state.Forces[j] = slots.Forces[i];
+                state.Pressures[j] = slots.Pressures[i];
             }
             return state;
         }
 
         /// <summary>
         /// Sorts the current positions and counts, per particle id, what the neighbour search visits.
-        /// A diagnostic: it changes no particle state.
+        /// A diagnostic: it changes no particle state, except that a drain removes the particles inside it
+        /// as the next substep would.
         /// </summary>
         public NeighbourCount[] CountNeighbours()
         {
@@ -290,7 +366,7 @@ namespace Rill.Sph.Core
             if (neighbourStats == null)
             {
                 neighbourStats = device.LoadShader("NeighbourStats");
-                neighbourCounts = Create(ComputeBufferKind.Structured, ParticleCount, 16);
+                neighbourCounts = Create(ComputeBufferKind.Structured, Capacity, 16);
             }
             int kernel = neighbourStats.FindKernel("CountNeighbours");
             neighbourStats.SetConstantBuffer("FluidConstants", particles.Constants);
@@ -300,13 +376,16 @@ namespace Rill.Sph.Core
             neighbourStats.SetBuffer(kernel, "NeighbourCounts", neighbourCounts);
 
             spatialSort.Build();
+            // The sort has left the drained particles out of the sorted slots the pass reads.
+            if (drains != null)
+                Drain();
             neighbourStats.Dispatch(kernel, SubstepContext.GroupsFor(ParticleCount, neighbourStats, kernel), 1, 1);
 
             var slots = new NeighbourCount[ParticleCount];
             var ids = new uint[ParticleCount];
             neighbourCounts.GetData(slots);
             particles.SortedIds.GetData(ids);
-            var byId = new NeighbourCount[ParticleCount];
+            var byId = new NeighbourCount[emission?.NextId ?? (uint)ParticleCount];
             for (int i = 0; i < slots.Length; i++)
                 byId[ids[i]] = slots[i];
             return byId;
@@ -319,17 +398,21 @@ namespace Rill.Sph.Core
             spatialSort?.Dispose();
             method?.Dispose();
             context?.Clock?.Dispose();
+            context?.ColliderImpulses?.Dispose();
             foreach (IComputeBuffer b in owned)
                 b.Dispose();
             owned.Clear();
         }
 
         void WriteConstants()
-            => particles.Constants.SetData(new[] { FluidConstants.Create(settings, Container, grid, ParticleCount, colliderCount) });
+        {
+            constantValues[0] = FluidConstants.Create(settings, Container, grid, ParticleCount, colliderCount);
+            particles.Constants.SetData(constantValues);
+        }
 
         void UploadColliders(IReadOnlyList<FluidCollider> colliders)
         {
-            colliderCount = colliders.Count;
+            colliderCount = context.ColliderCount = colliders.Count;
             context.CollidersMove = false;
             if (colliderCount == 0) return;
             if (colliderRecords.Length != context.Colliders.Count)
@@ -338,8 +421,18 @@ namespace Rill.Sph.Core
             {
                 ColliderRecord.From(colliders[i]).Write(colliderRecords, i);
                 context.CollidersMove |= colliders[i].Moves;
+                if (colliders[i].ReportsForce && context.ColliderImpulses == null)
+                    context.ColliderImpulses = new ColliderImpulses(context);
             }
             context.Colliders.SetData(colliderRecords);
+        }
+
+        // The live count changed: the kernels read it as ParticleCount, and the bitonic sort pads it to SortCount.
+        void WriteCount()
+        {
+            constantValues[0].ParticleCount = (uint)particles.Count;
+            constantValues[0].SortCount = (uint)PairSorter.PaddedCount(particles.Count);
+            particles.Constants.SetData(constantValues);
         }
 
         void CreateMethod()
@@ -358,7 +451,7 @@ namespace Rill.Sph.Core
 
         void CreateSpatialSort()
         {
-            spatialSort = SpatialSort.Create(settings.Sort, device, particles, grid.CellCount);
+            spatialSort = SpatialSort.Create(settings.Sort, device, particles, grid.CellCount, drains);
             Bind();
         }
 

@@ -21,7 +21,10 @@ namespace Rill.Sph.Core
 
         public IComputeDevice Device { get; }
         public ParticleBuffers Particles { get; }
+        /// <summary>The live particles: thread counts follow it.</summary>
         public int ParticleCount => Particles.Count;
+        /// <summary>The slots of every per-particle buffer: sizes follow it.</summary>
+        public int Capacity => Particles.Capacity;
 
         /// <summary>rho of every particle at the start of the substep (kg/m^3).</summary>
         public IComputeBuffer Densities { get; internal set; }
@@ -36,6 +39,11 @@ namespace Rill.Sph.Core
 
         /// <summary>The colliders (ColliderRecord), ColliderCount of them; a buffer of one record when there are none.</summary>
         public IComputeBuffer Colliders { get; internal set; }
+
+        public int ColliderCount { get; internal set; }
+
+        /// <summary>The fluid's impulses on the colliders, when one of them reports its force; null otherwise.</summary>
+        public ColliderImpulses ColliderImpulses { get; internal set; }
 
         /// <summary>True when a collider has a velocity: the integrator then carries the colliders along each substep.</summary>
         public bool CollidersMove { get; internal set; }

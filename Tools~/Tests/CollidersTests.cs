@@ -79,6 +79,36 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
+        public void ThePistonsImpulseIsTheMomentumItGivesTheWater()
+        {
+            // No gravity, a tube along x: the only force along x on the water is the piston's.
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.4f, 0.06f, 0.06f)), Settings = FluidSettings.Water() };
+            scene.Settings.ParticleSpacing = 0.01f;
+            scene.Settings.SmoothingRadius = 0.02f;
+            scene.Settings.CourantNumber = 0.1f;
+            scene.Settings.Gravity = Vector3.Zero;
+            scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.06f, 0, 0), new Vector3(0.26f, 0.06f, 0.06f))));
+            scene.Colliders.Add(FluidCollider.Box(new Vector3(0.045f, 0.03f, 0.03f), new Vector3(0.01f, 0.05f, 0.05f)).Moving(new Vector3(0.5f, 0, 0)).Reporting());
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            var impulses = new Vector3[1];
+            var angular = new Vector3[1];
+            double impulse = 0;
+            while (solver.SimulatedTime < 0.1)
+            {
+                solver.Step(5);
+                solver.ReadColliderImpulses(impulses, angular);
+                impulse += impulses[0].X;
+            }
+            ParticleState state = solver.ReadState();
+            double momentum = state.Velocities.Sum(v => (double)v.X) * scene.Settings.ParticleMass;
+            var (penetrations, spray) = solver.ClampCatches;
+            TestContext.Progress.WriteLine($"piston impulse {impulse:E4} N s, water momentum {momentum:E4} kg m/s, {penetrations} + {spray} clamp catches");
+            Assert.That(penetrations + spray, Is.Zero, "no clamp changed the momentum");
+            Assert.That(momentum, Is.GreaterThan(0.1 * scene.Settings.ParticleMass * solver.ParticleCount * 0.5), "the piston moved the water");
+            Assert.That(momentum, Is.EqualTo(-impulse).Within(0.05 * momentum), "the water's momentum is the reaction to the piston's impulse");
+        }
+
+        [Test]
         public void SetCollidersRefusesABadOneByName()
         {
             using var solver = new FluidSolver(Gpu.Device, DropOnASphere());

@@ -70,6 +70,36 @@ namespace Rill.Sph.Tests.Host
             Assert.That(moved[1].Center, Is.Not.EqualTo(scene.Colliders[1].Center), "the moving box moved");
         }
 
+        [Test]
+        public void ColliderImpulsesMatchTheReference()
+        {
+            FluidScene scene = WithColliders(PressureMethod.Dfsph);
+            for (int k = 0; k < scene.Colliders.Count; k++)
+                scene.Colliders[k] = scene.Colliders[k].Reporting();
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            var reference = new DfsphReference(scene);
+            solver.Step(2);
+            reference.Step(2);
+            var impulses = new Vector3[2];
+            var angular = new Vector3[2];
+            solver.ReadColliderImpulses(impulses, angular);
+            for (int k = 0; k < 2; k++)
+            {
+                // A sphere's pressure acts through its centre: its angular impulse is zero but for rounding, so it is judged
+                // against the impulse times the sphere's radius.
+                double scale = reference.ColliderImpulses[k].Length;
+                double angularScale = Math.Max(reference.ColliderAngularImpulses[k].Length, scale * scene.Colliders[k].Extents.X);
+                double error = (new Double3(impulses[k]) - reference.ColliderImpulses[k]).Length / scale;
+                double angularError = (new Double3(angular[k]) - reference.ColliderAngularImpulses[k]).Length / angularScale;
+                TestContext.Progress.WriteLine($"collider {k}: impulse {reference.ColliderImpulses[k]} N s, error {error:E2}; angular {reference.ColliderAngularImpulses[k]}, error {angularError:E2}");
+                Assert.That(scale, Is.GreaterThan(0), "the water pushes the collider");
+                Assert.That(error, Is.LessThan(1e-4), $"impulse of collider {k}");
+                Assert.That(angularError, Is.LessThan(1e-4), $"angular impulse of collider {k}");
+            }
+            solver.ReadColliderImpulses(impulses, angular);
+            Assert.That(impulses[0], Is.EqualTo(Vector3.Zero), "a read starts the sums again");
+        }
+
         static void MatchesTheReference(FluidScene scene) => MatchesTheReference(scene, out _, out _);
 
         static void MatchesTheReference(FluidScene scene, out FluidCollider[] colliders, out ReferenceParticles reference)

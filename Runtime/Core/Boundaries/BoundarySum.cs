@@ -85,6 +85,10 @@ namespace Rill.Sph.Core
                 AddWall(d, normal, collider.SurfaceVelocity(x - Math.Max(d, 0) * normal));
         }
 
+        public double Outside => outside;
+        public Double3 OutsideGradient => outsideGradient;
+        public Double3 ContactGradient => contactGradient;
+
         public BoundarySample Result => new BoundarySample(1 - outside + contact, contactGradient - outsideGradient, contactFlux - outsideFlux);
     }
 
@@ -98,6 +102,28 @@ namespace Rill.Sph.Core
             foreach (FluidCollider c in colliders)
                 sum.AddCollider(x, c);
             return sum.Result;
+        }
+
+        /// <summary>
+        /// The part of Sample's gradient that collider focus brings (GradientShare of Colliders.hlsl): its contact gradient
+        /// minus the other boundaries' outside share times the gradient of its own; surface is its point nearest x.
+        /// </summary>
+        public static Double3 GradientShare(Double3 x, Box box, IReadOnlyList<FluidCollider> colliders, int focus,
+            double h, double offset, double contactReach, out Double3 surface)
+        {
+            var others = new BoundarySum(h, offset, contactReach);
+            var own = new BoundarySum(h, offset, contactReach);
+            others.AddContainer(x, box);
+            surface = x;
+            for (int k = 0; k < colliders.Count; k++)
+            {
+                var (d, normal) = colliders[k].SignedDistance(x);
+                if (k == focus) surface = x - Math.Max(d, 0) * normal;
+                if (d >= h) continue;
+                if (k == focus) own.AddWall(d, normal, Double3.Zero);
+                else others.AddWall(d, normal, Double3.Zero);
+            }
+            return own.ContactGradient - others.Outside * own.OutsideGradient;
         }
 
         /// <summary>

@@ -4,7 +4,7 @@ namespace Rill.Sph.Core
 {
     /// <summary>
     /// One collider as the float4s of the Colliders buffer (LoadCollider of Shaders/Boundaries/Colliders.hlsl):
-    /// (centre, shape), rotation, (extents, 0), (velocity, 0), (angular velocity, 0).
+    /// (centre, shape), rotation, (extents, 1 if it reports its force), (velocity, 0), (angular velocity, 0).
     /// </summary>
     public struct ColliderRecord
     {
@@ -24,7 +24,7 @@ namespace Rill.Sph.Core
             {
                 CenterAndShape = new Vector4(c.Center, (float)c.Shape),
                 Rotation = new Vector4(q.X, q.Y, q.Z, q.W),
-                Extents = new Vector4(c.Extents, 0),
+                Extents = new Vector4(c.Extents, c.ReportsForce ? 1 : 0),
                 Velocity = new Vector4(c.Velocity, 0),
                 AngularVelocity = new Vector4(c.AngularVelocity, 0),
             };
@@ -59,6 +59,7 @@ namespace Rill.Sph.Core
             Extents = new Vector3(Extents.X, Extents.Y, Extents.Z),
             Velocity = new Vector3(Velocity.X, Velocity.Y, Velocity.Z),
             AngularVelocity = new Vector3(AngularVelocity.X, AngularVelocity.Y, AngularVelocity.Z),
+            ReportsForce = Extents.W != 0,
         };
     }
 }

@@ -30,6 +30,8 @@ namespace Rill.Sph.Core
         public Vector3 Velocity;
         /// <summary>About the centre, world axes (rad/s).</summary>
         public Vector3 AngularVelocity;
+        /// <summary>Sum the fluid's impulse on it each substep (FluidSolver.ReadColliderImpulses), as a two-way rigid body needs; Dfsph only.</summary>
+        public bool ReportsForce;
 
         public const int MaxColliders = 64;
 
@@ -49,6 +51,14 @@ namespace Rill.Sph.Core
         {
             Shape = ColliderShape.Capsule, Center = center, Rotation = rotation, Extents = new Vector3(radius, halfLength, 0),
         };
+
+        /// <summary>This collider, with the fluid's impulse on it summed (ReportsForce).</summary>
+        public FluidCollider Reporting()
+        {
+            FluidCollider c = this;
+            c.ReportsForce = true;
+            return c;
+        }
 
         /// <summary>This collider moving rigidly.</summary>
         public FluidCollider Moving(Vector3 velocity, Vector3 angularVelocity = default)
@@ -114,6 +124,10 @@ namespace Rill.Sph.Core
                 (float)(q.X + 0.5 * dt * spin.X), (float)(q.Y + 0.5 * dt * spin.Y), (float)(q.Z + 0.5 * dt * spin.Z), (float)(q.W + 0.5 * dt * spin.W)));
             return c;
         }
+
+        /// <summary>The impulses are the reaction to Dfsph's solves; the other methods have none to sum yet.</summary>
+        public static SettingsProblem ReportsForceProblem(string name, PressureMethod method)
+            => new SettingsProblem(name + ".ReportsForce", $"true with Method {method}", "false, or Method Dfsph: only its solves sum the fluid's impulse on a collider");
 
         /// <summary>True if Validate would find nothing; allocates nothing.</summary>
         public bool IsValid => Validate(null, null);

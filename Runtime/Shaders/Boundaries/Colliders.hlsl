@@ -30,7 +30,7 @@ struct Collider
 };
 
 // Each collider is COLLIDER_RECORD float4s (Rill.Sph.Core.ColliderRecord): (centre, shape),
-// rotation, (extents, 0), (velocity, 0), (angular velocity, 0).
+// rotation, (extents, 1 if the CPU reads its force), (velocity, 0), (angular velocity, 0).
 #define COLLIDER_RECORD 5
 
 #ifdef RILL_MOVES_COLLIDERS
@@ -124,6 +124,35 @@ BoundarySample SampleBoundaries(float3 x)
             AddWall(b, d, normal, SurfaceVelocity(c, x - max(d, 0.0) * normal));
     }
     return FinishBoundarySum(b);
+}
+
+// The part of SampleBoundaries' gradient that collider `focus` brings, and the point of its surface
+// nearest x. With o the outside share of every other boundary, the union's outside is o times the
+// focus's own, so its share of G_b is the focus's contact gradient minus o times the gradient of
+// its own outside share.
+float3 GradientShare(float3 x, uint focus, out float3 surface)
+{
+    BoundarySum others = EmptyBoundarySum();
+    BoundarySum own = EmptyBoundarySum();
+    AddContainer(others, x);
+    surface = x;
+    for (uint k = 0; k < MAX_COLLIDERS; k++)
+    {
+        if (k >= ColliderCount) break;
+        Collider c = LoadCollider(k);
+        float3 normal;
+        float d = SignedDistance(c, x, normal);
+        if (k == focus)
+            surface = x - max(d, 0.0) * normal;
+        if (d < SmoothingRadius)
+        {
+            if (k == focus)
+                AddWall(own, d, normal, 0);
+            else
+                AddWall(others, d, normal, 0);
+        }
+    }
+    return own.contactGradient - others.outside * own.outsideGradient;
 }
 
 // The safety net for colliders: a particle found inside one is put back on its surface and the

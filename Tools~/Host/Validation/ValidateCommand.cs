@@ -61,6 +61,7 @@ namespace Rill.Sph.Host.Validation
 
             foreach (CaseResult r in HardCaseRows(device)) Add(r);
             foreach (CaseResult r in ColliderCases.Rows(device, size)) Add(r);
+            foreach (CaseResult r in EmitterCases.Rows(device, size)) Add(r);
 
             if (sweep)
                 foreach (CaseResult r in Sweep.Run(device, outDir, stdout)) Add(r);

@@ -18,6 +18,9 @@ namespace Rill.Sph.Core
         /// <summary>The divergence-free solve's sum of every c it applied in the last step (m^2/s): its impulse, not a warm start.</summary>
         public readonly double[] KappaV;
 
+        /// <summary>Per collider since the start: the fluid's impulse on it and its angular impulse about its centre (ColliderForces.compute).</summary>
+        public readonly Double3[] ColliderImpulses, ColliderAngularImpulses;
+
         /// <summary>
         /// A substep removes at most this much compression (MAX_STEP_DECOMPRESSION of Dfsph.compute): the solve aims
         /// at max(1, rho~_i - 0.1), so a particle far over rest density is relaxed over several steps.
@@ -38,6 +41,8 @@ namespace Rill.Sph.Core
             dfsph = Settings.Dfsph;
             Kappa = new double[Count];
             KappaV = new double[Count];
+            ColliderImpulses = new Double3[Colliders.Length];
+            ColliderAngularImpulses = new Double3[Colliders.Length];
             volumes = new double[Count];
             factors = new double[Count];
             corrections = new double[Count];
@@ -82,6 +87,16 @@ namespace Rill.Sph.Core
             (DensityIterations, DensityError) = Solve(Kappa, divergence: false, dt);
             for (int i = 0; i < Count; i++)
                 Pressures[i] = Kappa[i] * Densities[i] * Densities[i] / RestDensity;
+
+            // The reaction to the two solves' boundary terms, the velocity change -(kappa_v + dt K) G_b of each particle.
+            for (int k = 0; k < Colliders.Length; k++)
+            for (int i = 0; i < Count; i++)
+            {
+                Double3 share = Boundaries.GradientShare(Positions[i], Container, Colliders, k, H, WallOffset, WallContactReach, out Double3 surface);
+                Double3 impulse = Mass * (KappaV[i] + dt * Kappa[i]) * share;
+                ColliderImpulses[k] += impulse;
+                ColliderAngularImpulses[k] += Double3.Cross(surface - new Double3(Colliders[k].Center), impulse);
+            }
 
             Move(dt);
             return dt;

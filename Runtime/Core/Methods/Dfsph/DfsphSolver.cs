@@ -21,7 +21,7 @@ namespace Rill.Sph.Core
         readonly IComputeShader shader, viscosity;
         readonly int factorKernel, predictKernel, viscosityKernel;
         readonly int[] beginKernels, applyKernels, residualKernels, finishKernels;
-        readonly IComputeBuffer constants, factors, boundaryTerms, corrections, residualSums, solveStates;
+        readonly IComputeBuffer constants, factors, boundaryTerms, corrections, divergencePressures, residualSums, solveStates;
         readonly int[] plannedRounds = { 1, 2 };
         readonly uint[] states = new uint[8];
         SolverIterations last;
@@ -39,11 +39,12 @@ namespace Rill.Sph.Core
             residualKernels = new[] { shader.FindKernel("ComputeDivergenceResidual"), shader.FindKernel("ComputeDensityResidual") };
             finishKernels = new[] { shader.FindKernel("FinishDivergenceIteration"), shader.FindKernel("FinishDensityIteration") };
 
-            int n = context.ParticleCount;
+            int n = context.Capacity;
             constants = context.Create(ComputeBufferKind.Constant, 1, Marshal.SizeOf<DfsphConstants>());
             factors = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
             boundaryTerms = context.Create(ComputeBufferKind.Structured, n, 16);
             corrections = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
+            divergencePressures = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
             residualSums = context.Create(ComputeBufferKind.Structured, SubstepContext.GroupsFor(n, shader, residualKernels[0]), sizeof(float));
             solveStates = context.Create(ComputeBufferKind.Structured, 2, 16);
             ApplySettings(settings);
@@ -62,7 +63,10 @@ namespace Rill.Sph.Core
             // Without viscosity the viscosity pass is skipped, so what another method or an earlier viscosity
             // left in Forces would keep acting through PredictVelocity: clear it once.
             if (settings.Viscosity <= 0)
-                Context.Forces.SetData(new Vector4[Context.ParticleCount]);
+                Context.Forces.SetData(new Vector4[Context.Capacity]);
+            // Likewise the divergence-free solve's pressures, which the colliders' impulses read.
+            if (!settings.Dfsph.DivergenceSolve)
+                divergencePressures.SetData(new float[divergencePressures.Count]);
         }
 
         public override void Bind()
@@ -81,6 +85,7 @@ namespace Rill.Sph.Core
                 shader.SetBuffer(kernel, "Factors", factors);
                 shader.SetBuffer(kernel, "BoundaryTerms", boundaryTerms);
                 shader.SetBuffer(kernel, "Corrections", corrections);
+                shader.SetBuffer(kernel, "DivergencePressures", divergencePressures);
                 shader.SetBuffer(kernel, "ResidualSums", residualSums);
                 shader.SetBuffer(kernel, "SolveStates", solveStates);
                 shader.SetBuffer(kernel, "Forces", Context.Forces);
@@ -105,6 +110,7 @@ namespace Rill.Sph.Core
             Context.Clock.Choose();
             Dispatch(shader, predictKernel);
             (last.Density, last.DensityError) = Solve(DensitySolve, dfsph);
+            Context.ColliderImpulses?.Accumulate(divergencePressures, Context.ColliderCount);
             Context.Integrator.Advect();
 
             substeps++;
