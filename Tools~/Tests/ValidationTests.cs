@@ -130,6 +130,18 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
+        public void ALightBoxFloatsAndAHeavyOneSinks()
+        {
+            ColliderCases.Floating light = ColliderCases.Float(Gpu.Device, 500, 0.3), heavy = ColliderCases.Float(Gpu.Device, 2000, 0.3);
+            foreach (ColliderCases.Floating f in new[] { light, heavy })
+                TestContext.Progress.WriteLine($"box of {f.BodyDensity} kg/m^3: draught {1000 * f.Draught:F1} mm (Archimedes {1000 * f.ArchimedesDraught:F1}), " +
+                    $"bottom {1000 * f.BottomAboveFloor:F1} mm above the floor, speed {f.FinalSpeed:F3} m/s; {f.Particles} p., {f.Steps} steps, {f.WallSeconds:F0} s");
+            Assert.That(light.BottomAboveFloor, Is.GreaterThan(0.05), "the light box floats");
+            Assert.That(Math.Abs(light.DraughtError), Is.LessThan(0.25), "near Archimedes' draught");
+            Assert.That(heavy.BottomAboveFloor, Is.LessThan(light.BottomAboveFloor - 0.03), "the heavy box sinks below the light one");
+        }
+
+        [Test]
         public void NoColliderCaseLeaksAtSmallSize()
         {
             foreach (var (name, scene, duration) in ColliderCases.All(CaseSize.Small))

@@ -80,6 +80,65 @@ namespace Rill.Sph.Host.Validation
             return outcome;
         }
 
+        public sealed class Floating
+        {
+            public double BodyDensity, Draught, ArchimedesDraught, BottomAboveFloor, FinalSpeed, WallSeconds;
+            public int Particles;
+            public long Steps;
+
+            public double DraughtError => Draught / ArchimedesDraught - 1;
+        }
+
+        /// <summary>
+        /// A box of the given density (kg/m^3) let go at its Archimedes draught in a narrow tank of water, its rotation
+        /// frozen (a box this tall is not stable upright); after duration, the mean draught over the last third (water
+        /// level far from the box minus the box's bottom) against Archimedes' (rho_b / rho0) times its height.
+        /// </summary>
+        public static Floating Float(VulkanComputeDevice device, double density, double duration, float spacing = 0.01f)
+        {
+            FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.3f, 0.08f)), spacing);
+            const float depth = 0.15f, halfHeight = 0.05f;
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.4f, depth, 0.08f))));
+            double archimedes = Math.Min(density / scene.Settings.RestDensity, 1) * 2 * halfHeight;
+            var box = FluidCollider.Box(new Vector3(0.2f, depth - (float)archimedes + halfHeight, 0.04f), new Vector3(0.06f, halfHeight, 0.03f));
+            scene.Colliders.Add(box);
+            using var solver = new FluidSolver(device, scene);
+            var body = RigidBody.Solid(box, density);
+            body.FreezeRotation = true;
+            var bodies = new RigidBodies(solver, body);
+            var result = new Floating { BodyDensity = density, ArchimedesDraught = archimedes, Particles = solver.ParticleCount };
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            var draughts = new List<double>();
+            while (solver.SimulatedTime < duration)
+            {
+                bodies.Step(10);
+                if (solver.SimulatedTime < 2 * duration / 3) continue;
+                ParticleState state = solver.ReadState();
+                draughts.Add(WaterLevel(state, body.Collider, spacing) - (body.Collider.Center.Y - halfHeight));
+            }
+            result.WallSeconds = clock.Elapsed.TotalSeconds;
+            result.Steps = solver.StepCount;
+            result.Draught = draughts.Average();
+            result.BottomAboveFloor = body.Collider.Center.Y - halfHeight - scene.Container.Min.Y;
+            result.FinalSpeed = body.Collider.Velocity.Length();
+            return result;
+        }
+
+        // The free surface far from the body: the highest particle of each column of one spacing square, half a
+        // spacing up (where a lattice's top layer puts it), averaged over the columns.
+        static double WaterLevel(ParticleState state, FluidCollider body, float spacing)
+        {
+            var tops = new Dictionary<(int, int), float>();
+            for (int i = 0; i < state.Count; i++)
+            {
+                Vector4 p = state.Positions[i];
+                if (Math.Abs(p.X - body.Center.X) < body.Extents.X + 0.04f) continue;
+                var column = ((int)MathF.Floor(p.X / spacing), (int)MathF.Floor(p.Z / spacing));
+                tops[column] = tops.TryGetValue(column, out float top) ? Math.Max(top, p.Y) : p.Y;
+            }
+            return tops.Values.Average() + 0.5 * spacing;
+        }
+
         public static IEnumerable<CaseResult> Rows(VulkanComputeDevice device, CaseSize size)
         {
             foreach (var (name, scene, duration) in All(size))
@@ -98,6 +157,23 @@ namespace Rill.Sph.Host.Validation
                     },
                 };
             }
+
+            double settle = size == CaseSize.Full ? 1.5 : 0.6;
+            Floating light = Float(device, 500, settle), heavy = Float(device, 2000, settle);
+            yield return new CaseResult("buoyancy: a box of 500 kg/m^3 floats at Archimedes' draught",
+                $"draught {1000 * light.Draught:0.#} mm against {1000 * light.ArchimedesDraught:0.#} ({100 * light.DraughtError:+0.#;-0.#} %)", "within 5 %",
+                Math.Abs(light.DraughtError) <= 0.05)
+            {
+                Kind = CaseKind.Target,
+                Data = { ["draught"] = light.Draught, ["archimedes"] = light.ArchimedesDraught, ["particles"] = light.Particles, ["steps"] = light.Steps },
+            };
+            yield return new CaseResult("buoyancy: a box of 2000 kg/m^3 sinks",
+                $"bottom {1000 * heavy.BottomAboveFloor:0.#} mm above the floor, speed {heavy.FinalSpeed:0.###} m/s", "on the floor (within 2 spacings)",
+                heavy.BottomAboveFloor <= 0.02)
+            {
+                Kind = CaseKind.Target,
+                Data = { ["bottomAboveFloor"] = heavy.BottomAboveFloor, ["finalSpeed"] = heavy.FinalSpeed },
+            };
         }
     }
 }
