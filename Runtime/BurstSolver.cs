@@ -1,3 +1,4 @@
+using System.Collections.Generic;
 using Rill.Sph.Core;
 using UnityEngine;
 
@@ -42,6 +43,20 @@ namespace Rill.Sph
 
         public void WaitForCompletion() { }
         public ParticleState ReadState() => solver.ReadState();
+
+        // BurstFluidSolver refuses a scene with colliders, so there are none to follow.
+        public void SetColliders(IReadOnlyList<FluidCollider> colliders)
+        {
+            if (colliders.Count > 0)
+                throw new FluidSettingsException(new[] { new SettingsProblem("colliders", $"{colliders.Count} Fluid Obstacles",
+                    "none on the Burst solver; obstacles run on the Compute Shaders backend only") });
+        }
+
+        public void ReadColliderImpulses(System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angularImpulses)
+        {
+            for (int k = 0; k < impulses.Length; k++)
+                impulses[k] = angularImpulses[k] = System.Numerics.Vector3.Zero;
+        }
         public GraphicsBuffer PositionBuffer { get; }
         public GraphicsBuffer VelocityBuffer { get; }
 

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using Rill.Sph.Core;
 using UnityEngine;
 
@@ -32,6 +33,9 @@ namespace Rill.Sph
         public void Step(int substeps) => solver.Step(substeps);
         public void WaitForCompletion() => solver.Ids.GetData(one);
         public ParticleState ReadState() => solver.ReadState();
+        public void SetColliders(IReadOnlyList<FluidCollider> colliders) => solver.SetColliders(colliders);
+        public void ReadColliderImpulses(System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angularImpulses)
+            => solver.ReadColliderImpulses(impulses, angularImpulses);
         public GraphicsBuffer PositionBuffer => ((UnityComputeBuffer)solver.Positions).Buffer;
         public GraphicsBuffer VelocityBuffer => ((UnityComputeBuffer)solver.Velocities).Buffer;
 

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using Rill.Sph.Core;
 using UnityEngine;
 
@@ -25,6 +26,10 @@ namespace Rill.Sph
         /// <summary>Blocks until every substep asked for so far has finished.</summary>
         void WaitForCompletion();
         ParticleState ReadState();
+        /// <summary>Replaces the colliders (FluidSolver.SetColliders); the Burst solver takes none.</summary>
+        void SetColliders(IReadOnlyList<FluidCollider> colliders);
+        /// <summary>The fluid's impulses on the colliders since the last call (FluidSolver.ReadColliderImpulses).</summary>
+        void ReadColliderImpulses(System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angularImpulses);
         /// <summary>Particle positions and velocities for drawing (float4 xyz); null without a graphics device.</summary>
         GraphicsBuffer PositionBuffer { get; }
         GraphicsBuffer VelocityBuffer { get; }

@@ -44,6 +44,12 @@ namespace Rill.Sph
 
         IFluidSolver solver;
         bool built;
+        FluidObstacle[] obstacles = new FluidObstacle[0];
+        // Refilled every frame without allocating: the obstacles' colliders, and which obstacle each one is.
+        readonly List<FluidCollider> colliders = new List<FluidCollider>();
+        int[] obstacleOf = new int[0];
+        System.Numerics.Vector3[] impulses = new System.Numerics.Vector3[0], angularImpulses = new System.Numerics.Vector3[0];
+        bool twoWay;
         (Vector3 box, Vector3 min, Vector3 max, float jitter, uint seed, float spacing, FluidBackend backend, int capacity) builtFrom;
         FluidSettingsAsset appliedAsset;
         FluidSettings applied, running;
@@ -130,6 +136,9 @@ namespace Rill.Sph
             if (substeps == 0)
                 return;
 
+            if (obstacles.Length > 0 && !FollowObstacles())
+                return;
+
             bool sample = CollectsStatistics && Time.realtimeSinceStartup >= nextStatisticsTime;
             if (sample)
             {
@@ -137,6 +146,8 @@ namespace Rill.Sph
                 stepTimer.Restart();
             }
             solver.Step(substeps);
+            if (twoWay)
+                PushObstacles();
             if (sample)
             {
                 solver.WaitForCompletion();
@@ -192,8 +203,57 @@ namespace Rill.Sph
                 scene.Emitters.Add(emitter.InBoxOf(this, scene.Settings.ParticleSpacing));
             foreach (FluidDrain drain in GetComponentsInChildren<FluidDrain>())
                 scene.Drains.Add(drain.InBoxOf(this));
+            obstacles = GetComponentsInChildren<FluidObstacle>();
+            obstacleOf = new int[obstacles.Length];
+            impulses = new System.Numerics.Vector3[obstacles.Length];
+            angularImpulses = new System.Numerics.Vector3[obstacles.Length];
+            foreach (FluidObstacle obstacle in obstacles)
+                obstacle.ResetTracking();
+            DescribeObstacles(0);
+            scene.Colliders.AddRange(colliders);
             scene.Capacity = capacity;
             return scene;
+        }
+
+        void DescribeObstacles(float deltaTime)
+        {
+            colliders.Clear();
+            twoWay = false;
+            for (int i = 0; i < obstacles.Length; i++)
+            {
+                if (obstacles[i] == null || !obstacles[i].isActiveAndEnabled || !obstacles[i].TryDescribe(this, deltaTime, out FluidCollider c))
+                    continue;
+                obstacleOf[colliders.Count] = i;
+                colliders.Add(c);
+                twoWay |= c.ReportsForce;
+            }
+        }
+
+        // Where the obstacles are this frame, and how fast they move; false if the solver refused them.
+        bool FollowObstacles()
+        {
+            DescribeObstacles(Time.deltaTime);
+            try
+            {
+                solver.SetColliders(colliders);
+                return true;
+            }
+            catch (FluidSettingsException e)
+            {
+                Report(e.Problems);
+                return false;
+            }
+        }
+
+        // What the water gave each two-way obstacle over this frame's substeps, to its Rigidbody. One readback a frame.
+        void PushObstacles()
+        {
+            solver.ReadColliderImpulses(impulses, angularImpulses);
+            for (int k = 0; k < colliders.Count; k++)
+            {
+                System.Numerics.Vector3 c = colliders[k].Center;
+                obstacles[obstacleOf[k]].ApplyImpulse(this, impulses[k], angularImpulses[k], new Vector3(c.X, c.Y, c.Z));
+            }
         }
 
         // What the particles were built from: a change of any of these refills the box.

@@ -56,6 +56,8 @@ namespace Rill.Sph.Tests.Host
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"sphere\", \"center\": [0.5, 0.5, 0.5], \"radius\": 0.1, \"halfSize\": [1, 1, 1] } ] }", "'colliders[0].halfSize' is not a field of a sphere")]
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"capsule\", \"center\": [0.5, 0.5, 0.5], \"radius\": -0.1, \"halfLength\": 0.2 } ] }", "Colliders[0].Radius = -0.1")]
         [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"box\", \"center\": [0.5, 0.5, 0.5] } ] }", "'colliders[0].halfSize' is required")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"sphere\", \"center\": [0.5, 0.5, 0.5], \"radius\": 0.1, \"density\": 0 } ] }", "'colliders[0].density' = 0")]
+        [TestCase("{ \"container\": { \"min\": [0, 0, 0], \"max\": [1, 1, 1] }, \"particles\": [ { \"position\": [0.1, 0.1, 0.1] } ], \"colliders\": [ { \"shape\": \"sphere\", \"center\": [0.5, 0.5, 0.5], \"radius\": 0.1, \"density\": 500 } ], \"settings\": { \"method\": \"wcsph\" } }", "Colliders[0].ReportsForce = true with Method Wcsph")]
         public void AnInvalidSceneExitsWithTwoAndNamesTheProblem(string json, string message)
         {
             var (code, _, stderr) = Rill("run", SceneFile(json), "--out", dir);
@@ -88,6 +90,28 @@ namespace Rill.Sph.Tests.Host
             var (code, _, stderr) = Rill(args);
             Assert.That(code, Is.EqualTo(2));
             Assert.That(stderr, Does.StartWith("rill: "));
+        }
+
+        [Test]
+        public void TheFloatingCrateSampleMovesItsBodies()
+        {
+            string scene = Path.Combine(PackageRoot.Path, "Samples~/FloatingCrate/floating-crate.json");
+            var (code, _, stderr) = Rill("run", scene, "--steps", "30", "--out", dir);
+            Assert.That(code, Is.EqualTo(0), stderr);
+            using var report = JsonDocument.Parse(File.ReadAllText(Path.Combine(dir, "report.json")));
+            JsonElement bodies = report.RootElement.GetProperty("bodies");
+            Assert.That(bodies.GetArrayLength(), Is.EqualTo(2));
+            // Let go above the water, both fall.
+            foreach (JsonElement body in bodies.EnumerateArray())
+                Assert.That(body.GetProperty("velocity")[1].GetDouble(), Is.LessThan(0));
+        }
+
+        [TestCase("Samples~/Staircase/staircase.json")]
+        [TestCase("Samples~/Fountain/fountain.json")]
+        public void TheColliderSamplesAreValidScenes(string path)
+        {
+            var (code, _, stderr) = Rill("run", Path.Combine(PackageRoot.Path, path), "--steps", "2", "--out", dir);
+            Assert.That(code, Is.EqualTo(0), stderr);
         }
 
         [Test]

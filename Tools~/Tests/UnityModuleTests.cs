@@ -21,6 +21,8 @@ namespace Rill.Sph.Tests.Host
             ("OnGUI(", "com.unity.modules.imgui"),
             ("GUILayout.", "com.unity.modules.imgui"),
             ("GUI.Label(", "com.unity.modules.imgui"),
+            ("Rigidbody", "com.unity.modules.physics"),
+            ("Collider>", "com.unity.modules.physics"),
         };
 
         // Performance Testing 3.0.3 draws its editor window with UI Toolkit and writes its results as JSON.

@@ -1,27 +1,34 @@
+using System.Linq;
 using System.Numerics;
 
 namespace Rill.Sph.Core
 {
     /// <summary>
     /// Two-way coupling on the host: each substep the fluid pushes the bodies (their summed impulses), the bodies'
-    /// new velocities move the fluid in the next one. The bodies are the solver's first colliders, in order; its
-    /// other colliders stay as they are. Reads back every substep: for tests and validation, not for a game.
+    /// new velocities move the fluid in the next one. Each body is one of the solver's colliders, named by its
+    /// index; the other colliders stay as they are. Reads back every substep: for tests, validation and
+    /// `./rill run`, not for a game.
     /// </summary>
     public sealed class RigidBodies
     {
         readonly FluidSolver solver;
         readonly RigidBody[] bodies;
+        readonly int[] indices;
         readonly Vector3 gravity;
         readonly Vector3[] impulses, angularImpulses;
 
-        public RigidBodies(FluidSolver solver, params RigidBody[] bodies)
+        /// <summary>Bodies for the solver's colliders 0, 1, ... in order.</summary>
+        public RigidBodies(FluidSolver solver, params RigidBody[] bodies) : this(solver, Enumerable.Range(0, bodies.Length).ToArray(), bodies) { }
+
+        public RigidBodies(FluidSolver solver, int[] colliderIndices, RigidBody[] bodies)
         {
             this.solver = solver;
             this.bodies = bodies;
+            indices = colliderIndices;
             gravity = solver.Settings.Gravity;
             FluidCollider[] colliders = solver.ReadColliders();
             for (int k = 0; k < bodies.Length; k++)
-                colliders[k] = bodies[k].Collider;
+                colliders[indices[k]] = bodies[k].Collider;
             solver.SetColliders(colliders);
             impulses = new Vector3[colliders.Length];
             angularImpulses = new Vector3[colliders.Length];
@@ -29,6 +36,7 @@ namespace Rill.Sph.Core
         }
 
         public RigidBody this[int k] => bodies[k];
+        public int Count => bodies.Length;
 
         public void Step(int substeps = 1)
         {
@@ -41,11 +49,12 @@ namespace Rill.Sph.Core
                 FluidCollider[] colliders = solver.ReadColliders();
                 for (int k = 0; k < bodies.Length; k++)
                 {
-                    bodies[k].Collider.Center = colliders[k].Center;
-                    bodies[k].Collider.Rotation = colliders[k].Rotation;
-                    bodies[k].Advance(dt, gravity, impulses[k], angularImpulses[k]);
+                    int c = indices[k];
+                    bodies[k].Collider.Center = colliders[c].Center;
+                    bodies[k].Collider.Rotation = colliders[c].Rotation;
+                    bodies[k].Advance(dt, gravity, impulses[c], angularImpulses[c]);
                     bodies[k].KeepInside(solver.Container);
-                    colliders[k] = bodies[k].Collider;
+                    colliders[c] = bodies[k].Collider;
                 }
                 solver.SetColliders(colliders);
             }

@@ -29,6 +29,14 @@ namespace Rill.Sph.Host.Cli
                         ["emissionsSkipped"] = run.EmissionsSkipped,
                     }
                     : null,
+                ["bodies"] = run.FinalBodies.Count > 0
+                    ? run.FinalBodies.Select(b => new Dictionary<string, object>
+                    {
+                        ["center"] = new[] { b.Center.X, b.Center.Y, b.Center.Z },
+                        ["velocity"] = new[] { b.Velocity.X, b.Velocity.Y, b.Velocity.Z },
+                        ["angularVelocity"] = new[] { b.AngularVelocity.X, b.AngularVelocity.Y, b.AngularVelocity.Z },
+                    }).ToList()
+                    : null,
                 ["steps"] = run.Steps,
                 ["simulatedSeconds"] = run.SimulatedSeconds,
                 ["adaptiveStepSeconds"] = run.AdaptiveStepRange.longest > 0

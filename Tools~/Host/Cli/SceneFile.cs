@@ -27,6 +27,16 @@ namespace Rill.Sph.Host.Cli
             public double Duration;
             /// <summary>Where the movie and the pictures are seen from.</summary>
             public CameraBlock Camera;
+            /// <summary>The colliders with a density: rigid bodies the fluid moves (RigidBodies).</summary>
+            public List<Body> Bodies = new List<Body>();
+        }
+
+        /// <summary>A collider of the scene that is a uniform solid the fluid moves.</summary>
+        public sealed class Body
+        {
+            public int Collider;
+            public double Density;
+            public bool FreezeRotation;
         }
 
         /// <summary>The scene's "camera": a perspective view of the box frame, and the light.</summary>
@@ -115,7 +125,22 @@ namespace Rill.Sph.Host.Cli
                 reader.Array(colliders, "colliders");
                 int i = 0;
                 foreach (JsonElement collider in colliders.EnumerateArray())
-                    scene.Colliders.Add(ReadCollider(reader, collider, $"colliders[{i++}]"));
+                {
+                    string field = $"colliders[{i}]";
+                    scene.Colliders.Add(ReadCollider(reader, collider, field));
+                    if (collider.TryGetProperty("density", out JsonElement density))
+                    {
+                        double rho = reader.Number(density, field + ".density");
+                        if (!(rho > 0) || double.IsInfinity(rho))
+                            throw new UsageException($"{reader.Where}: '{field}.density' = {rho}: must be a density > 0 kg/m^3");
+                        bool freeze = collider.TryGetProperty("freezeRotation", out JsonElement f) && reader.Bool(f, field + ".freezeRotation");
+                        loaded.Bodies.Add(new Body { Collider = i, Density = rho, FreezeRotation = freeze });
+                        scene.Colliders[i] = scene.Colliders[i].Reporting();
+                    }
+                    else if (collider.TryGetProperty("freezeRotation", out _))
+                        throw new UsageException($"{reader.Where}: '{field}.freezeRotation' needs a 'density': only a body the fluid moves turns");
+                    i++;
+                }
             }
             if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
             if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
@@ -135,7 +160,7 @@ namespace Rill.Sph.Host.Cli
         // Shapes by name; rotation as Euler angles in degrees, applied z, x, y as Unity's Transform applies them.
         static FluidCollider ReadCollider(Reader reader, JsonElement e, string field)
         {
-            reader.Object(e, field, "shape", "center", "radius", "halfSize", "halfLength", "rotation", "velocity", "angularVelocity");
+            reader.Object(e, field, "shape", "center", "radius", "halfSize", "halfLength", "rotation", "velocity", "angularVelocity", "density", "freezeRotation");
             string Require(string name) => e.TryGetProperty(name, out _) ? name : throw new UsageException($"{reader.Where}: '{field}.{name}' is required");
             Vector3 center = reader.Vector(e.GetProperty(Require("center")), field + ".center");
             Quaternion rotation = Quaternion.Identity;

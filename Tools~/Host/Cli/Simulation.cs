@@ -32,6 +32,8 @@ namespace Rill.Sph.Host.Cli
         public Dictionary<string, double> KernelMillisecondsPerStep = new Dictionary<string, double>();
         public readonly List<Sample> History = new List<Sample>();
         public ParticleState FinalState;
+        /// <summary>The rigid bodies (SceneFile.Loaded.Bodies) where the run left them.</summary>
+        public List<FluidCollider> FinalBodies = new List<FluidCollider>();
         public FluidDiagnostics Final;
         public string Failure;
 
@@ -46,6 +48,8 @@ namespace Rill.Sph.Host.Cli
             var result = new Simulation { SceneName = scene.Name };
             using var solver = new FluidSolver(device, scene.Scene);
             result.Particles = solver.ParticleCount;
+            RigidBodies bodies = scene.Bodies.Count == 0 ? null : new RigidBodies(solver, scene.Bodies.Select(b => b.Collider).ToArray(),
+                scene.Bodies.Select(b => Body(scene.Scene.Colliders[b.Collider], b)).ToArray());
             FluidSettings settings = solver.Settings;
             bool byTime = steps == null && settings.AdaptiveTimeStep;
             long planned = steps ?? Math.Max(1, (long)Math.Round(scene.Duration / settings.TimeStep));
@@ -60,7 +64,10 @@ namespace Rill.Sph.Host.Cli
             for (long s = 1; byTime || s <= planned; s++)
             {
                 clock.Restart();
-                solver.Step();
+                if (bodies != null)
+                    bodies.Step();
+                else
+                    solver.Step();
                 device.Flush();
                 result.StepMilliseconds.Add(clock.Elapsed.TotalMilliseconds);
                 observe?.Invoke(solver);
@@ -94,7 +101,16 @@ namespace Rill.Sph.Host.Cli
             result.Drained = solver.Drained;
             result.EmissionsSkipped = solver.EmissionsSkipped;
             result.Final = FluidDiagnostics.Measure(result.FinalState, settings, solver.Container);
+            for (int k = 0; k < (bodies?.Count ?? 0); k++)
+                result.FinalBodies.Add(bodies[k].Collider);
             return result;
+        }
+
+        static RigidBody Body(FluidCollider shape, SceneFile.Body body)
+        {
+            RigidBody b = RigidBody.Solid(shape, body.Density);
+            b.FreezeRotation = body.FreezeRotation;
+            return b;
         }
 
         public static double Median(List<double> values) => Percentile(values, 0.5);

@@ -6,6 +6,7 @@ namespace UnityEngine
     {
         public float x, y, z;
         public Vector3(float x, float y, float z) => throw null;
+        public static Vector3 zero => throw null;
         public static Vector3 one => throw null;
         public static Vector3 up => throw null;
         public Vector3 normalized => throw null;
@@ -18,6 +19,7 @@ namespace UnityEngine
         public static Vector3 operator -(Vector3 a) => throw null;
         public static Vector3 operator *(Vector3 a, float d) => throw null;
         public static Vector3 operator *(float d, Vector3 a) => throw null;
+        public static Vector3 operator /(Vector3 a, float d) => throw null;
         public override bool Equals(object other) => throw null;
         public override int GetHashCode() => throw null;
         public override string ToString() => throw null;
@@ -33,6 +35,11 @@ namespace UnityEngine
     // Quaternion.html
     public struct Quaternion
     {
+        public float x, y, z, w;
+        public static Quaternion identity => throw null;
+        public static Quaternion Euler(float x, float y, float z) => throw null;
+        public void ToAngleAxis(out float angle, out Vector3 axis) => throw null;
+        public static Quaternion operator *(Quaternion lhs, Quaternion rhs) => throw null;
         public static Quaternion Inverse(Quaternion rotation) => throw null;
         public static Vector3 operator *(Quaternion rotation, Vector3 point) => throw null;
         public static bool operator ==(Quaternion lhs, Quaternion rhs) => throw null;
@@ -68,6 +75,8 @@ namespace UnityEngine
     public struct Mathf
     {
         public const float PI = 3.14159274F;
+        public const float Deg2Rad = 0.0174532924F;
+        public static float Abs(float f) => throw null;
         public static float Sqrt(float f) => throw null;
         public static float Max(float a, float b) => throw null;
     }

@@ -57,6 +57,10 @@ namespace UnityEngine
         public Vector3 localScale { get => throw null; set => throw null; }
         public Vector3 lossyScale => throw null;
         public Vector3 forward { get => throw null; set => throw null; }
+        public Vector3 TransformPoint(Vector3 position) => throw null;
+        public Vector3 localPosition { get => throw null; set => throw null; }
+        public Quaternion localRotation { get => throw null; set => throw null; }
+        public void SetParent(Transform parent, bool worldPositionStays) => throw null;
     }
 
     // Light.html

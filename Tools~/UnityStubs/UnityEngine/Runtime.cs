@@ -17,7 +17,7 @@ namespace UnityEngine
     }
 
     // LogType.html
-    public enum LogType { Error = 0 }
+    public enum LogType { Error = 0, Warning = 2 }
 
     // Debug.html (Debug.LogError.html)
     public class Debug

@@ -1,0 +1,126 @@
+using Rill.Sph.Core;
+using UnityEngine;
+
+namespace Rill.Sph
+{
+    /// <summary>
+    /// Makes the Sphere, Box or Capsule Collider on this GameObject a collider of the fluid of the FluidSimulator it
+    /// is a child of (Documentation~/colliders.md). The simulator collects its obstacles when it starts (and on
+    /// Restart) and follows them every frame: moved by a transform or an animation, they push the water. With a
+    /// Rigidbody that is not kinematic, the water pushes back: the simulator applies the fluid's impulse to it
+    /// each frame (two-way coupling; the Dfsph method only).
+    /// </summary>
+    [AddComponentMenu("Rill/Fluid Obstacle")]
+    public sealed class FluidObstacle : MonoBehaviour
+    {
+        [Tooltip("Let a non-kinematic Rigidbody on this GameObject feel the water's pressure (Dfsph only). Off, the obstacle pushes the water and feels nothing.")]
+        [SerializeField] bool twoWay = true;
+
+        Collider shape;
+        Rigidbody body;
+        Vector3 lastPosition;
+        Quaternion lastRotation;
+        bool tracked;
+        string warned;
+
+        /// <summary>Whether the fluid's impulse is summed for this obstacle and applied to its Rigidbody.</summary>
+        public bool TwoWay => twoWay && Body != null && !Body.isKinematic;
+
+        Rigidbody Body => body != null ? body : body = GetComponent<Rigidbody>();
+
+        /// <summary>
+        /// The collider in the frame of the simulator's box (origin at its minimum corner), moving as the Rigidbody or,
+        /// without one, as the transform moved since the last frame; false (and a warning, once) when there is no
+        /// Sphere, Box or Capsule Collider here.
+        /// </summary>
+        public bool TryDescribe(FluidSimulator simulator, float deltaTime, out FluidCollider collider)
+        {
+            collider = default;
+            if (shape == null)
+                shape = GetComponent<Collider>();
+            Quaternion toBox = Quaternion.Inverse(simulator.transform.rotation);
+            Vector3 InBox(Vector3 world) => toBox * (world - simulator.transform.position) + 0.5f * simulator.BoxSize;
+            Quaternion rotation = toBox * transform.rotation;
+            Vector3 scale = Abs(transform.lossyScale);
+            switch (shape)
+            {
+                case SphereCollider sphere:
+                    collider = FluidCollider.Sphere(ToCore(InBox(transform.TransformPoint(sphere.center))), sphere.radius * Max(scale));
+                    collider.Rotation = ToCore(rotation);
+                    break;
+                case BoxCollider box:
+                    collider = FluidCollider.Box(ToCore(InBox(transform.TransformPoint(box.center))), ToCore(0.5f * Vector3.Scale(box.size, scale)), ToCore(rotation));
+                    break;
+                case CapsuleCollider capsule:
+                {
+                    // Unity's capsule lies along its direction axis (0 x, 1 y, 2 z); the fluid's along local y.
+                    int axis = capsule.direction;
+                    float along = axis == 0 ? scale.x : axis == 1 ? scale.y : scale.z;
+                    float across = axis == 0 ? Mathf.Max(scale.y, scale.z) : axis == 1 ? Mathf.Max(scale.x, scale.z) : Mathf.Max(scale.x, scale.y);
+                    float radius = capsule.radius * across;
+                    Quaternion toAxis = axis == 0 ? Quaternion.Euler(0, 0, -90) : axis == 2 ? Quaternion.Euler(90, 0, 0) : Quaternion.identity;
+                    collider = FluidCollider.Capsule(ToCore(InBox(transform.TransformPoint(capsule.center))), radius,
+                        Mathf.Max(0.5f * capsule.height * along - radius, 0), ToCore(rotation * toAxis));
+                    break;
+                }
+                default:
+                    string problem = shape == null ? "has no Collider" : $"has a {shape.GetType().Name}, and only Sphere, Box and Capsule Colliders are fluid obstacles so far";
+                    if (problem != warned)
+                    {
+                        warned = problem;
+                        Debug.LogWarning($"Fluid Obstacle '{name}' {problem}; the fluid does not see it.", this);
+                    }
+                    return false;
+            }
+
+            Vector3 velocity, angularVelocity;
+            if (Body != null)
+            {
+#if UNITY_6000_0_OR_NEWER
+                velocity = Body.linearVelocity;
+#else
+                velocity = Body.velocity;
+#endif
+                angularVelocity = Body.angularVelocity;
+            }
+            else
+            {
+                // Moved by its transform: the velocity is what it moved since the last frame.
+                velocity = tracked && deltaTime > 0 ? (transform.position - lastPosition) / deltaTime : Vector3.zero;
+                angularVelocity = tracked && deltaTime > 0 ? AngularVelocity(lastRotation, transform.rotation, deltaTime) : Vector3.zero;
+            }
+            lastPosition = transform.position;
+            lastRotation = transform.rotation;
+            tracked = true;
+            collider.Velocity = ToCore(toBox * velocity);
+            collider.AngularVelocity = ToCore(toBox * angularVelocity);
+            collider.ReportsForce = TwoWay;
+            return true;
+        }
+
+        /// <summary>Gives the Rigidbody what the fluid gave the collider, from the box's frame to the world.</summary>
+        public void ApplyImpulse(FluidSimulator simulator, System.Numerics.Vector3 impulse, System.Numerics.Vector3 angularImpulse, Vector3 colliderCentre)
+        {
+            if (!TwoWay) return;
+            Quaternion toWorld = simulator.transform.rotation;
+            Vector3 centre = simulator.transform.position + toWorld * (colliderCentre - 0.5f * simulator.BoxSize);
+            Body.AddForceAtPosition(toWorld * new Vector3(impulse.X, impulse.Y, impulse.Z), centre, ForceMode.Impulse);
+            Body.AddTorque(toWorld * new Vector3(angularImpulse.X, angularImpulse.Y, angularImpulse.Z), ForceMode.Impulse);
+        }
+
+        /// <summary>Forgets the last pose, so that the next frame does not read a jump as a velocity.</summary>
+        public void ResetTracking() => tracked = false;
+
+        static Vector3 AngularVelocity(Quaternion from, Quaternion to, float dt)
+        {
+            (to * Quaternion.Inverse(from)).ToAngleAxis(out float degrees, out Vector3 axis);
+            if (degrees > 180) degrees -= 360;
+            return float.IsFinite(axis.x) ? axis * (degrees * Mathf.Deg2Rad / dt) : Vector3.zero;
+        }
+
+        static Vector3 Abs(Vector3 v) => new Vector3(Mathf.Abs(v.x), Mathf.Abs(v.y), Mathf.Abs(v.z));
+        static float Max(Vector3 v) => Mathf.Max(v.x, Mathf.Max(v.y, v.z));
+        static System.Numerics.Vector3 ToCore(Vector3 v) => new System.Numerics.Vector3(v.x, v.y, v.z);
+        static System.Numerics.Quaternion ToCore(Quaternion q) => new System.Numerics.Quaternion(q.x, q.y, q.z, q.w);
+    }
+}

@@ -1,0 +1,95 @@
+using NUnit.Framework;
+using Rill.Sph.Core;
+using UnityEngine;
+
+namespace Rill.Sph.Tests
+{
+    /// <summary>Fluid Obstacles read from Unity's colliders, in the frame of the simulator's box.</summary>
+    public class FluidObstacleTests
+    {
+        GameObject box;
+
+        [TearDown]
+        public void DestroyBox()
+        {
+            if (box != null) Object.DestroyImmediate(box);
+        }
+
+        FluidSimulator Simulator()
+        {
+            box = new GameObject("Fluid box");
+            box.SetActive(false);
+            box.transform.position = new Vector3(1, 2, 3);
+            box.transform.localScale = new Vector3(0.4f, 0.3f, 0.2f);
+            return box.AddComponent<FluidSimulator>();
+        }
+
+        T Obstacle<T>(Vector3 localPosition, Quaternion localRotation, Vector3 localScale, out FluidObstacle obstacle) where T : Collider
+        {
+            var child = new GameObject("Obstacle");
+            child.transform.SetParent(box.transform, false);
+            child.transform.localPosition = localPosition;
+            child.transform.localRotation = localRotation;
+            child.transform.localScale = localScale;
+            T collider = child.AddComponent<T>();
+            obstacle = child.AddComponent<FluidObstacle>();
+            return collider;
+        }
+
+        [Test]
+        public void AScaledTurnedBoxColliderIsTheSameBoxInTheBoxFrame()
+        {
+            FluidSimulator simulator = Simulator();
+            var turn = Quaternion.Euler(0, 30, 0);
+            BoxCollider collider = Obstacle<BoxCollider>(Vector3.zero, turn, new Vector3(0.5f, 0.5f, 0.5f), out FluidObstacle obstacle);
+            collider.size = new Vector3(0.2f, 0.4f, 0.6f);
+            Assert.That(obstacle.TryDescribe(simulator, 0, out FluidCollider c), Is.True);
+            Assert.That(c.Shape, Is.EqualTo(ColliderShape.Box));
+            // At the centre of the box, whose frame starts at its minimum corner.
+            Assert.That(c.Center.X, Is.EqualTo(0.2f).Within(1e-5f));
+            Assert.That(c.Center.Y, Is.EqualTo(0.15f).Within(1e-5f));
+            Assert.That(c.Center.Z, Is.EqualTo(0.1f).Within(1e-5f));
+            // The parent's non-uniform scale turned with the child makes lossyScale an approximation; along y it is exact.
+            Assert.That(c.Extents.Y, Is.EqualTo(0.5f * 0.4f * 0.5f * 0.3f).Within(1e-5f));
+            Assert.That(System.Numerics.Quaternion.Dot(c.Rotation, new System.Numerics.Quaternion(turn.x, turn.y, turn.z, turn.w)), Is.GreaterThan(0.99999f).Or.LessThan(-0.99999f));
+            Assert.That(c.ReportsForce, Is.False, "no Rigidbody, no two-way coupling");
+        }
+
+        [Test]
+        public void ACapsuleAlongXLiesAlongXInTheBoxFrame()
+        {
+            FluidSimulator simulator = Simulator();
+            CapsuleCollider collider = Obstacle<CapsuleCollider>(Vector3.zero, Quaternion.identity, Vector3.one, out FluidObstacle obstacle);
+            collider.direction = 0;
+            collider.radius = 0.1f;
+            collider.height = 1f;
+            Assert.That(obstacle.TryDescribe(simulator, 0, out FluidCollider c), Is.True);
+            // Scaled by the box: height 0.4, radius 0.1 * max(0.3, 0.2).
+            Assert.That(c.Extents.X, Is.EqualTo(0.03f).Within(1e-5f));
+            Assert.That(c.Extents.Y, Is.EqualTo(0.2f - 0.03f).Within(1e-5f));
+            var tip = new Double3(c.Center.X + 0.2, c.Center.Y, c.Center.Z);
+            Assert.That(c.SignedDistance(tip).Distance, Is.EqualTo(0).Within(1e-5), "its cap ends where the x axis leaves it");
+        }
+
+        [Test]
+        public void AMeshColliderIsNamedAndLeftOut()
+        {
+            FluidSimulator simulator = Simulator();
+            Obstacle<MeshCollider>(Vector3.zero, Quaternion.identity, Vector3.one, out FluidObstacle obstacle);
+            UnityEngine.TestTools.LogAssert.Expect(LogType.Warning, new System.Text.RegularExpressions.Regex("only Sphere, Box and Capsule Colliders"));
+            Assert.That(obstacle.TryDescribe(simulator, 0, out _), Is.False);
+        }
+
+        [Test]
+        public void TheBurstBackendNamesTheObstaclesItCannotRun()
+        {
+            FluidSimulator simulator = Simulator();
+            simulator.Backend = FluidBackend.Burst;
+            Obstacle<SphereCollider>(new Vector3(0.3f, -0.3f, 0), Quaternion.identity, Vector3.one, out _).radius = 0.1f;
+            UnityEngine.TestTools.LogAssert.Expect(LogType.Error, new System.Text.RegularExpressions.Regex("Colliders"));
+            box.SetActive(true);
+            Assert.That(simulator.IsRunning, Is.False);
+            Assert.That(string.Join("\n", simulator.Problems), Does.Contain("Compute Shaders backend only"));
+        }
+    }
+}
