@@ -33,6 +33,9 @@ namespace Rill.Sph.Core
         FluidSettings settings;
         int colliderCount;
         Vector4[] colliderRecords = new Vector4[0];
+        // The mesh colliders' fields, each collider's (null for the analytic shapes), and the distinct ones on the GPU in order.
+        SignedDistanceField[] colliderFields = new SignedDistanceField[0];
+        readonly List<SignedDistanceField> uploadedFields = new List<SignedDistanceField>();
         readonly List<SettingsProblem> colliderProblems = new List<SettingsProblem>();
         CellGrid grid;
         bool disposed;
@@ -70,6 +73,7 @@ namespace Rill.Sph.Core
                     Forces = Create(ComputeBufferKind.Structured, capacity, Float4),
                     Penetrations = Create(ComputeBufferKind.Structured, 4, sizeof(uint)),
                     Colliders = Create(ComputeBufferKind.Structured, scene.Colliders.Count * ColliderRecord.Float4s, Float4),
+                    ColliderDistances = Create(ComputeBufferKind.Structured, 1, sizeof(float)),
                 };
                 context.Integrator = new Integrator(context);
 
@@ -200,7 +204,10 @@ namespace Rill.Sph.Core
             context.Colliders.GetData(records);
             var colliders = new FluidCollider[colliderCount];
             for (int i = 0; i < colliderCount; i++)
+            {
                 colliders[i] = ColliderRecord.Read(records, i).ToCollider();
+                colliders[i].Field = colliderFields[i];
+            }
             return colliders;
         }
 
@@ -416,15 +423,79 @@ namespace Rill.Sph.Core
             context.CollidersMove = false;
             if (colliderCount == 0) return;
             if (colliderRecords.Length != context.Colliders.Count)
+            {
                 colliderRecords = new Vector4[context.Colliders.Count];
+                colliderFields = new SignedDistanceField[context.Colliders.Count / ColliderRecord.Float4s];
+            }
+            UploadFields(colliders);
             for (int i = 0; i < colliderCount; i++)
             {
-                ColliderRecord.From(colliders[i]).Write(colliderRecords, i);
+                colliderFields[i] = colliders[i].Field;
+                ColliderRecord.From(colliders[i], FieldOffset(colliders[i].Field)).Write(colliderRecords, i);
                 context.CollidersMove |= colliders[i].Moves;
                 if (colliders[i].ReportsForce && context.ColliderImpulses == null)
                     context.ColliderImpulses = new ColliderImpulses(context);
             }
             context.Colliders.SetData(colliderRecords);
+        }
+
+        // The distinct fields, concatenated into ColliderDistances; uploaded again only when they change, so that a frame
+        // moving the same mesh colliders copies no field.
+        void UploadFields(IReadOnlyList<FluidCollider> colliders)
+        {
+            int distinct = 0;
+            bool same = true;
+            for (int i = 0; i < colliders.Count; i++)
+            {
+                SignedDistanceField f = colliders[i].Field;
+                if (colliders[i].Shape != ColliderShape.Mesh || f == null || IndexOf(f, distinct) >= 0) continue;
+                same &= distinct < uploadedFields.Count && uploadedFields[distinct] == f;
+                if (!same) break;
+                distinct++;
+            }
+            if (same && distinct == uploadedFields.Count) return;
+
+            uploadedFields.Clear();
+            int nodes = 0;
+            foreach (FluidCollider c in colliders)
+                if (c.Shape == ColliderShape.Mesh && c.Field != null && !uploadedFields.Contains(c.Field))
+                {
+                    uploadedFields.Add(c.Field);
+                    nodes += c.Field.NodeCount;
+                }
+            var values = new float[Math.Max(nodes, 1)];
+            int at = 0;
+            foreach (SignedDistanceField f in uploadedFields)
+            {
+                Array.Copy(f.Values, 0, values, at, f.NodeCount);
+                at += f.NodeCount;
+            }
+            if (values.Length > context.ColliderDistances.Count)
+            {
+                owned.Remove(context.ColliderDistances);
+                context.ColliderDistances.Dispose();
+                context.ColliderDistances = Create(ComputeBufferKind.Structured, values.Length, sizeof(float));
+                if (method != null) Bind();
+            }
+            context.ColliderDistances.SetData(values);
+        }
+
+        int IndexOf(SignedDistanceField f, int count)
+        {
+            for (int k = 0; k < count && k < uploadedFields.Count; k++)
+                if (uploadedFields[k] == f) return k;
+            return -1;
+        }
+
+        int FieldOffset(SignedDistanceField f)
+        {
+            int at = 0;
+            foreach (SignedDistanceField u in uploadedFields)
+            {
+                if (u == f) return at;
+                at += u.NodeCount;
+            }
+            return 0;
         }
 
         // The live count changed: the kernels read it as ParticleCount, and the bitonic sort pads it to SortCount.

@@ -42,6 +42,9 @@ namespace Rill.Sph.Core
 
         public int ColliderCount { get; internal set; }
 
+        /// <summary>The mesh colliders' signed distance fields, one after another (SignedDistanceField.Values); one zero when there are none.</summary>
+        public IComputeBuffer ColliderDistances { get; internal set; }
+
         /// <summary>The fluid's impulses on the colliders, when one of them reports its force; null otherwise.</summary>
         public ColliderImpulses ColliderImpulses { get; internal set; }
 
@@ -76,6 +79,10 @@ namespace Rill.Sph.Core
         }
 
         /// <summary>Binds what a kernel with Boundaries/Colliders.hlsl reads besides the constants.</summary>
-        public void BindColliders(IComputeShader shader, int kernel) => shader.SetBuffer(kernel, "Colliders", Colliders);
+        public void BindColliders(IComputeShader shader, int kernel)
+        {
+            shader.SetBuffer(kernel, "Colliders", Colliders);
+            shader.SetBuffer(kernel, "ColliderDistances", ColliderDistances);
+        }
     }
 }

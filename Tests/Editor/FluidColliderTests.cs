@@ -165,5 +165,74 @@ namespace Rill.Sph.Tests
             scene.Colliders.Add(FluidCollider.Sphere(new Vector3(0.5f), 0.1f));
             Assert.That(scene.Validate().Select(p => p.Parameter), Does.Contain("Particles[0]"));
         }
+
+        // An icosahedron subdivided twice and pushed onto the sphere: 320 triangles.
+        static (List<Vector3> vertices, List<int> triangles) Icosphere(float radius)
+        {
+            float t = (1 + MathF.Sqrt(5)) / 2;
+            var v = new List<Vector3>
+            {
+                new Vector3(-1, t, 0), new Vector3(1, t, 0), new Vector3(-1, -t, 0), new Vector3(1, -t, 0),
+                new Vector3(0, -1, t), new Vector3(0, 1, t), new Vector3(0, -1, -t), new Vector3(0, 1, -t),
+                new Vector3(t, 0, -1), new Vector3(t, 0, 1), new Vector3(-t, 0, -1), new Vector3(-t, 0, 1),
+            };
+            var f = new List<int> { 0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
+                3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1 };
+            for (int level = 0; level < 2; level++)
+            {
+                var next = new List<int>();
+                var middle = new Dictionary<(int, int), int>();
+                int Middle(int a, int b)
+                {
+                    var key = a < b ? (a, b) : (b, a);
+                    if (!middle.TryGetValue(key, out int m))
+                    {
+                        m = v.Count;
+                        v.Add(0.5f * (v[a] + v[b]));
+                        middle[key] = m;
+                    }
+                    return m;
+                }
+                for (int k = 0; k < f.Count; k += 3)
+                {
+                    int a = f[k], b = f[k + 1], c = f[k + 2], ab = Middle(a, b), bc = Middle(b, c), ca = Middle(c, a);
+                    next.AddRange(new[] { a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca });
+                }
+                f = next;
+            }
+            for (int i = 0; i < v.Count; i++)
+                v[i] = radius * Vector3.Normalize(v[i]);
+            return (v, f);
+        }
+
+        [Test]
+        public void AFieldBakedFromAMeshIsItsSignedDistance()
+        {
+            var (vertices, triangles) = Icosphere(0.05f);
+            var moved = vertices.Select(v => v + new Vector3(1, 2, 3)).ToList();
+            SignedDistanceField field = SignedDistanceField.FromMesh(moved, triangles, 0.03f, 0.004f, out Vector3 centre);
+            Assert.That(Vector3.Distance(centre, new Vector3(1, 2, 3)), Is.LessThan(1e-5f), "the field is centred on the mesh's bounds");
+            var ball = FluidCollider.Mesh(Vector3.Zero, Quaternion.Identity, field);
+            var random = new Random(7);
+            for (int n = 0; n < 300; n++)
+            {
+                var p = new Double3(0.16 * (random.NextDouble() - 0.5), 0.16 * (random.NextDouble() - 0.5), 0.16 * (random.NextDouble() - 0.5));
+                double r = p.Length;
+                var (d, normal) = ball.SignedDistance(p);
+                // The 320 flat triangles sit up to 1.2 mm inside the sphere; trilinear sampling adds under a cell's worth.
+                Assert.That(d, Is.EqualTo(r - 0.05).Within(0.0025), $"at {p}");
+                if (Math.Abs(r - 0.05) < 0.02 && r > 0.01)
+                    Assert.That(Double3.Dot(normal, p / r), Is.GreaterThan(0.95), $"normal at {p}");
+            }
+        }
+
+        [Test]
+        public void AMeshColliderWithoutAFieldIsRefused()
+        {
+            var scene = new FluidScene();
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.2f))));
+            scene.Colliders.Add(FluidCollider.Mesh(new Vector3(0.5f), Quaternion.Identity, null));
+            Assert.That(scene.Validate().Select(p => p.Parameter), Does.Contain("Colliders[0].Field"));
+        }
     }
 }

@@ -46,6 +46,18 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
+        // The block with a mesh collider in it: a rounded box's field, sampled on a grid, turning as it moves.
+        static FluidScene WithAMeshCollider(PressureMethod method)
+        {
+            FluidScene scene = Block(method);
+            SignedDistanceField field = SignedDistanceField.FromFunction(
+                p => new Double3(Math.Max(Math.Abs(p.X) - 0.02, 0), Math.Max(Math.Abs(p.Y) - 0.01, 0), Math.Max(Math.Abs(p.Z) - 0.02, 0)).Length - 0.01,
+                new Vector3(0.07f, 0.06f, 0.07f), 0.005f);
+            scene.Colliders.Add(FluidCollider.Mesh(new Vector3(0.07f, 0.05f, 0.06f), Quaternion.CreateFromYawPitchRoll(0.4f, 0.1f, 0.2f), field)
+                .Moving(new Vector3(0.2f, 0, 0.1f), new Vector3(1, 2, 0)));
+            return scene;
+        }
+
         static ReferenceParticles Reference(FluidScene scene) => scene.Settings.Method == PressureMethod.Dfsph
             ? new DfsphReference(scene) : (ReferenceParticles)new WcsphReference(scene);
 
@@ -98,6 +110,15 @@ namespace Rill.Sph.Tests.Host
             }
             solver.ReadColliderImpulses(impulses, angular);
             Assert.That(impulses[0], Is.EqualTo(Vector3.Zero), "a read starts the sums again");
+        }
+
+        [Test]
+        public void AMeshColliderMatchesTheReference([Values(PressureMethod.Dfsph, PressureMethod.Wcsph)] PressureMethod method)
+        {
+            FluidScene scene = WithAMeshCollider(method);
+            MatchesTheReference(scene, out FluidCollider[] moved, out ReferenceParticles reference);
+            Assert.That((new Double3(moved[0].Center) - new Double3(reference.Colliders[0].Center)).Length, Is.LessThan(1e-6));
+            Assert.That(moved[0].Field, Is.SameAs(scene.Colliders[0].Field), "ReadColliders gives the field back");
         }
 
         static void MatchesTheReference(FluidScene scene) => MatchesTheReference(scene, out _, out _);

@@ -4,7 +4,8 @@ namespace Rill.Sph.Core
 {
     /// <summary>
     /// One collider as the float4s of the Colliders buffer (LoadCollider of Shaders/Boundaries/Colliders.hlsl):
-    /// (centre, shape), rotation, (extents, 1 if it reports its force), (velocity, 0), (angular velocity, 0).
+    /// (centre, shape), rotation, (extents, 1 if it reports its force), (velocity, 0), (angular velocity, 0),
+    /// (a mesh's grid nodes per axis, where its values start in ColliderDistances).
     /// </summary>
     public struct ColliderRecord
     {
@@ -13,12 +14,15 @@ namespace Rill.Sph.Core
         public Vector4 Extents;
         public Vector4 Velocity;
         public Vector4 AngularVelocity;
+        public Vector4 Grid;
 
         /// <summary>float4s per collider (COLLIDER_RECORD).</summary>
-        public const int Float4s = 5;
+        public const int Float4s = 6;
 
-        public static ColliderRecord From(FluidCollider c)
+        /// <summary>fieldOffset: where a mesh collider's field starts in the ColliderDistances buffer.</summary>
+        public static ColliderRecord From(FluidCollider c, int fieldOffset = 0)
         {
+            SignedDistanceField f = c.Field;
             Quaternion q = Quaternion.Normalize(c.Rotation);
             return new ColliderRecord
             {
@@ -27,6 +31,7 @@ namespace Rill.Sph.Core
                 Extents = new Vector4(c.Extents, c.ReportsForce ? 1 : 0),
                 Velocity = new Vector4(c.Velocity, 0),
                 AngularVelocity = new Vector4(c.AngularVelocity, 0),
+                Grid = c.Shape == ColliderShape.Mesh ? new Vector4(f.SizeX, f.SizeY, f.SizeZ, fieldOffset) : Vector4.Zero,
             };
         }
 
@@ -39,6 +44,7 @@ namespace Rill.Sph.Core
             buffer[at + 2] = Extents;
             buffer[at + 3] = Velocity;
             buffer[at + 4] = AngularVelocity;
+            buffer[at + 5] = Grid;
         }
 
         public static ColliderRecord Read(Vector4[] buffer, int k)
@@ -47,7 +53,7 @@ namespace Rill.Sph.Core
             return new ColliderRecord
             {
                 CenterAndShape = buffer[at], Rotation = buffer[at + 1], Extents = buffer[at + 2],
-                Velocity = buffer[at + 3], AngularVelocity = buffer[at + 4],
+                Velocity = buffer[at + 3], AngularVelocity = buffer[at + 4], Grid = buffer[at + 5],
             };
         }
 

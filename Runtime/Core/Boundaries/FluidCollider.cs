@@ -9,6 +9,8 @@ namespace Rill.Sph.Core
         Sphere = 0,
         Box = 1,
         Capsule = 2,
+        /// <summary>A signed distance field (SignedDistanceField), e.g. baked from a mesh.</summary>
+        Mesh = 3,
     }
 
     /// <summary>
@@ -24,8 +26,10 @@ namespace Rill.Sph.Core
         public Vector3 Center;
         /// <summary>From the collider's frame to the world.</summary>
         public Quaternion Rotation;
-        /// <summary>Box: the half sizes. Sphere: X is the radius. Capsule: X is the radius, Y half the length of its axis (local y) between the centres of its caps.</summary>
+        /// <summary>Box: the half sizes. Sphere: X is the radius. Capsule: X is the radius, Y half the length of its axis (local y) between the centres of its caps. Mesh: the field's HalfExtent.</summary>
         public Vector3 Extents;
+        /// <summary>Mesh: its signed distance field, in the collider's frame.</summary>
+        public SignedDistanceField Field;
         /// <summary>Of the centre (m/s).</summary>
         public Vector3 Velocity;
         /// <summary>About the centre, world axes (rad/s).</summary>
@@ -50,6 +54,12 @@ namespace Rill.Sph.Core
         public static FluidCollider Capsule(Vector3 center, float radius, float halfLength, Quaternion rotation) => new FluidCollider
         {
             Shape = ColliderShape.Capsule, Center = center, Rotation = rotation, Extents = new Vector3(radius, halfLength, 0),
+        };
+
+        /// <summary>A collider of any closed shape: its signed distance field, centred on center and turned by rotation.</summary>
+        public static FluidCollider Mesh(Vector3 center, Quaternion rotation, SignedDistanceField field) => new FluidCollider
+        {
+            Shape = ColliderShape.Mesh, Center = center, Rotation = rotation, Extents = field?.HalfExtent ?? Vector3.Zero, Field = field,
         };
 
         /// <summary>This collider, with the fluid's impulse on it summed (ReportsForce).</summary>
@@ -77,7 +87,11 @@ namespace Rill.Sph.Core
             Double3 p = InverseRotate(x - new Double3(Center));
             Double3 n;
             double d;
-            if (Shape == ColliderShape.Box)
+            if (Shape == ColliderShape.Mesh)
+            {
+                (d, n) = Field.Sample(p);
+            }
+            else if (Shape == ColliderShape.Box)
             {
                 Double3 q = new Double3(Math.Abs(p.X) - Extents.X, Math.Abs(p.Y) - Extents.Y, Math.Abs(p.Z) - Extents.Z);
                 var beyond = new Double3(Math.Max(q.X, 0), Math.Max(q.Y, 0), Math.Max(q.Z, 0));
@@ -142,8 +156,10 @@ namespace Rill.Sph.Core
                 problems?.Add(new SettingsProblem(name + parameter, value, allowed));
             }
 
-            if ((uint)Shape > (uint)ColliderShape.Capsule)
-                Refuse(".Shape", Shape.ToString(), "Sphere, Box or Capsule");
+            if ((uint)Shape > (uint)ColliderShape.Mesh)
+                Refuse(".Shape", Shape.ToString(), "Sphere, Box, Capsule or Mesh");
+            if (Shape == ColliderShape.Mesh && Field == null)
+                Refuse(".Field", "null", "the mesh's signed distance field (SignedDistanceField)");
             if (!IsFinite(Center) || !IsFinite(Velocity) || !IsFinite(AngularVelocity) || !IsFinite(Extents))
                 Refuse("", Center.ToString(), "a finite centre, extents, velocity and angular velocity");
             float rotationLength = Rotation.Length();
@@ -151,7 +167,7 @@ namespace Rill.Sph.Core
                 Refuse(".Rotation", Rotation.ToString(), "a unit quaternion (length 1 within 1e-3)");
             if (Shape == ColliderShape.Box && !(Extents.X > 0 && Extents.Y > 0 && Extents.Z > 0))
                 Refuse(".HalfSize", Extents.ToString(), "half sizes > 0 m on every axis");
-            if (Shape != ColliderShape.Box && !(Extents.X > 0))
+            if ((Shape == ColliderShape.Sphere || Shape == ColliderShape.Capsule) && !(Extents.X > 0))
                 Refuse(".Radius", Extents.X.ToString("R", System.Globalization.CultureInfo.InvariantCulture), "a radius > 0 m");
             if (Shape == ColliderShape.Capsule && !(Extents.Y >= 0))
                 Refuse(".HalfLength", Extents.Y.ToString("R", System.Globalization.CultureInfo.InvariantCulture), "a half length >= 0 m");

@@ -13,6 +13,7 @@
 #define COLLIDER_SPHERE 0
 #define COLLIDER_BOX 1
 #define COLLIDER_CAPSULE 2
+#define COLLIDER_MESH 3
 
 // FluidCollider.MaxColliders. The loops over colliders run to this constant and leave by a break:
 // bounded by ColliderCount itself, the Khronos layer's GPU-assisted validation rewrote them into
@@ -27,17 +28,21 @@ struct Collider
     float3 extents;             // box: half sizes; sphere: (radius, 0, 0); capsule: (radius, half its axis along local y, 0)
     float3 velocity;            // of the centre (m/s)
     float3 angularVelocity;     // about the centre, world axes (rad/s)
+    uint3 gridSize;             // mesh: nodes of its distance grid per axis, spanning [-extents, extents]
+    uint gridStart;             // mesh: where its values start in ColliderDistances
 };
 
 // Each collider is COLLIDER_RECORD float4s (Rill.Sph.Core.ColliderRecord): (centre, shape),
-// rotation, (extents, 1 if the CPU reads its force), (velocity, 0), (angular velocity, 0).
-#define COLLIDER_RECORD 5
+// rotation, (extents, 1 if the CPU reads its force), (velocity, 0), (angular velocity, 0),
+// (grid nodes per axis, grid start) of a mesh.
+#define COLLIDER_RECORD 6
 
 #ifdef RILL_MOVES_COLLIDERS
 RWStructuredBuffer<float4> Colliders;
 #else
 StructuredBuffer<float4> Colliders;
 #endif
+StructuredBuffer<float> ColliderDistances;   // the mesh colliders' signed distance grids, x fastest (SignedDistanceField)
 
 Collider LoadCollider(uint k)
 {
@@ -50,7 +55,52 @@ Collider LoadCollider(uint k)
     c.extents = Colliders[at + 2].xyz;
     c.velocity = Colliders[at + 3].xyz;
     c.angularVelocity = Colliders[at + 4].xyz;
+    float4 grid = Colliders[at + 5];
+    c.gridSize = (uint3)grid.xyz;
+    c.gridStart = (uint)grid.w;
     return c;
+}
+
+float GridValue(Collider c, uint3 node)
+{
+    return ColliderDistances[c.gridStart + node.x + c.gridSize.x * (node.y + c.gridSize.y * node.z)];
+}
+
+// A mesh's phi at p (its frame) and grad phi: trilinear in the grid's cell, with the exact
+// gradient of the trilinear field; beyond the grid, the distance to its box is added and the
+// gradient points away from the box (SignedDistanceField.Sample).
+float GridDistance(Collider c, float3 p, out float3 gradient)
+{
+    float3 q = clamp(p, -c.extents, c.extents);
+    float3 cell = 2 * c.extents / (float3)(c.gridSize - 1);
+    float3 g = (q + c.extents) / cell;
+    uint3 i0 = min((uint3)floor(g), c.gridSize - 2);
+    float3 f = g - (float3)i0;
+
+    float v000 = GridValue(c, i0), v100 = GridValue(c, i0 + uint3(1, 0, 0));
+    float v010 = GridValue(c, i0 + uint3(0, 1, 0)), v110 = GridValue(c, i0 + uint3(1, 1, 0));
+    float v001 = GridValue(c, i0 + uint3(0, 0, 1)), v101 = GridValue(c, i0 + uint3(1, 0, 1));
+    float v011 = GridValue(c, i0 + uint3(0, 1, 1)), v111 = GridValue(c, i0 + uint3(1, 1, 1));
+    float c00 = lerp(v000, v100, f.x), c10 = lerp(v010, v110, f.x);
+    float c01 = lerp(v001, v101, f.x), c11 = lerp(v011, v111, f.x);
+    float c0 = lerp(c00, c10, f.y), c1 = lerp(c01, c11, f.y);
+    float d = lerp(c0, c1, f.z);
+
+    float3 slope = float3(
+        lerp(lerp(v100 - v000, v110 - v010, f.y), lerp(v101 - v001, v111 - v011, f.y), f.z),
+        lerp(c10 - c00, c11 - c01, f.z),
+        c1 - c0) / cell;
+
+    float3 beyond = p - q;
+    float reach = length(beyond);
+    if (reach > 0)
+    {
+        gradient = beyond / reach;
+        return d + reach;
+    }
+    float length2 = dot(slope, slope);
+    gradient = length2 > 0 ? slope * rsqrt(length2) : float3(0, 1, 0);
+    return d;
 }
 
 float3 Rotate(float4 q, float3 v)
@@ -69,7 +119,11 @@ float SignedDistance(Collider c, float3 x, out float3 normal)
     float3 p = InverseRotate(c.rotation, x - c.center);
     float3 n;
     float d;
-    if (c.shape == COLLIDER_BOX)
+    if (c.shape == COLLIDER_MESH)
+    {
+        d = GridDistance(c, p, n);
+    }
+    else if (c.shape == COLLIDER_BOX)
     {
         float3 q = abs(p) - c.extents;
         float3 beyond = max(q, 0.0);
