@@ -108,6 +108,7 @@ namespace Rill.Sph.Tests.Host
 
         [TestCase("Samples~/Staircase/staircase.json")]
         [TestCase("Samples~/Fountain/fountain.json")]
+        [TestCase("Samples~/Bowl/bowl.json")]
         public void TheColliderSamplesAreValidScenes(string path)
         {
             var (code, _, stderr) = Rill("run", Path.Combine(PackageRoot.Path, path), "--steps", "2", "--out", dir);

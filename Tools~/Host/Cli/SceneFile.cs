@@ -120,6 +120,11 @@ namespace Rill.Sph.Host.Cli
                     scene.Particles.Add(new FluidParticle(reader.Vector(p, field + ".position"), velocity));
                 }
             }
+            if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
+            if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
+            if (root.TryGetProperty("settings", out JsonElement settings)) ReadSettings(reader, settings, scene.Settings);
+            ReadEmittersAndDrains(reader, root, scene);
+            // After the settings: a mesh's field is baked at a share of the spacing, with a margin of the kernel radius.
             if (root.TryGetProperty("colliders", out JsonElement colliders))
             {
                 reader.Array(colliders, "colliders");
@@ -127,7 +132,7 @@ namespace Rill.Sph.Host.Cli
                 foreach (JsonElement collider in colliders.EnumerateArray())
                 {
                     string field = $"colliders[{i}]";
-                    scene.Colliders.Add(ReadCollider(reader, collider, field));
+                    scene.Colliders.Add(ReadCollider(reader, collider, field, where, scene.Settings));
                     if (collider.TryGetProperty("density", out JsonElement density))
                     {
                         double rho = reader.Number(density, field + ".density");
@@ -142,10 +147,6 @@ namespace Rill.Sph.Host.Cli
                     i++;
                 }
             }
-            if (root.TryGetProperty("jitter", out JsonElement jitter)) scene.Jitter = (float)reader.Number(jitter, "jitter");
-            if (root.TryGetProperty("seed", out JsonElement seed)) scene.Seed = reader.UInt(seed, "seed");
-            if (root.TryGetProperty("settings", out JsonElement settings)) ReadSettings(reader, settings, scene.Settings);
-            ReadEmittersAndDrains(reader, root, scene);
             loaded.Camera = CameraBlock.Default(scene.Container);
             if (root.TryGetProperty("camera", out JsonElement camera)) ReadCamera(reader, camera, loaded.Camera);
 
@@ -158,9 +159,10 @@ namespace Rill.Sph.Host.Cli
         }
 
         // Shapes by name; rotation as Euler angles in degrees, applied z, x, y as Unity's Transform applies them.
-        static FluidCollider ReadCollider(Reader reader, JsonElement e, string field)
+        static FluidCollider ReadCollider(Reader reader, JsonElement e, string field, string scenePath, FluidSettings settings)
         {
-            reader.Object(e, field, "shape", "center", "radius", "halfSize", "halfLength", "rotation", "velocity", "angularVelocity", "density", "freezeRotation");
+            reader.Object(e, field, "shape", "center", "radius", "halfSize", "halfLength", "rotation", "velocity", "angularVelocity", "density", "freezeRotation",
+                "mesh", "scale", "cell");
             string Require(string name) => e.TryGetProperty(name, out _) ? name : throw new UsageException($"{reader.Where}: '{field}.{name}' is required");
             Vector3 center = reader.Vector(e.GetProperty(Require("center")), field + ".center");
             Quaternion rotation = Quaternion.Identity;
@@ -184,10 +186,18 @@ namespace Rill.Sph.Host.Cli
                     c = FluidCollider.Capsule(center, (float)reader.Number(e.GetProperty(Require("radius")), field + ".radius"),
                         (float)reader.Number(e.GetProperty(Require("halfLength")), field + ".halfLength"), rotation);
                     break;
+                case "mesh":
+                {
+                    SignedDistanceField f = BakeMesh(reader, e, field, scenePath, settings, out Vector3 meshCentre);
+                    // The field is centred on the mesh's bounds; `center` is where the mesh's origin goes.
+                    c = FluidCollider.Mesh(center + Vector3.Transform(meshCentre, rotation), rotation, f);
+                    break;
+                }
                 default:
-                    throw new UsageException($"{reader.Where}: '{field}.shape' = '{shape}': must be \"sphere\", \"box\" or \"capsule\"");
+                    throw new UsageException($"{reader.Where}: '{field}.shape' = '{shape}': must be \"sphere\", \"box\", \"capsule\" or \"mesh\"");
             }
-            foreach (var (name, allowed) in new[] { ("radius", shape != "box"), ("halfSize", shape == "box"), ("halfLength", shape == "capsule") })
+            foreach (var (name, allowed) in new[] { ("radius", shape == "sphere" || shape == "capsule"), ("halfSize", shape == "box"), ("halfLength", shape == "capsule"),
+                ("mesh", shape == "mesh"), ("scale", shape == "mesh"), ("cell", shape == "mesh") })
                 if (!allowed && e.TryGetProperty(name, out _))
                     throw new UsageException($"{reader.Where}: '{field}.{name}' is not a field of a {shape}");
             if (e.TryGetProperty("velocity", out JsonElement v)) c.Velocity = reader.Vector(v, field + ".velocity");
@@ -286,6 +296,33 @@ namespace Rill.Sph.Host.Cli
             if (!e.TryGetProperty(name, out JsonElement value))
                 throw new UsageException($"{reader.Where}: '{field}.{name}' is required");
             return value;
+        }
+
+        // A Wavefront OBJ file beside the scene, its vertices times scale about the origin; the field's nodes `cell` apart
+        // (half the spacing unless given), reaching the kernel radius and two nodes beyond the mesh, centred on the mesh's
+        // bounds, whose centre (in the mesh's frame) comes out as meshCentre.
+        static SignedDistanceField BakeMesh(Reader reader, JsonElement e, string field, string scenePath, FluidSettings settings, out Vector3 meshCentre)
+        {
+            if (!e.TryGetProperty("mesh", out JsonElement m))
+                throw new UsageException($"{reader.Where}: '{field}.mesh' is required: an OBJ file, relative to the scene file");
+            string path = Path.Combine(Path.GetDirectoryName(Path.GetFullPath(scenePath)) ?? ".", reader.String(m, field + ".mesh"));
+            float scale = e.TryGetProperty("scale", out JsonElement sc) ? (float)reader.Number(sc, field + ".scale") : 1f;
+            if (!(scale > 0) || float.IsInfinity(scale))
+                throw new UsageException($"{reader.Where}: '{field}.scale' = {scale}: must be a number > 0");
+            float cell = e.TryGetProperty("cell", out JsonElement ce) ? (float)reader.Number(ce, field + ".cell") : 0.5f * settings.ParticleSpacing;
+            if (!(cell > 0) || float.IsInfinity(cell))
+                throw new UsageException($"{reader.Where}: '{field}.cell' = {cell}: must be a node spacing > 0 m");
+            var (vertices, triangles) = ObjFile.Read(path, field + ".mesh");
+            for (int i = 0; i < vertices.Count; i++)
+                vertices[i] *= scale;
+            try
+            {
+                return SignedDistanceField.FromMesh(vertices, triangles, settings.SmoothingRadius + 2 * cell, cell, out meshCentre);
+            }
+            catch (ArgumentException x)
+            {
+                throw new UsageException($"{reader.Where}: '{field}.mesh' {path}: {x.Message}");
+            }
         }
 
         static void ReadCamera(Reader reader, JsonElement e, CameraBlock c)

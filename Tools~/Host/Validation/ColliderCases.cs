@@ -58,6 +58,16 @@ namespace Rill.Sph.Host.Validation
             ball.Blocks.Add(new FluidBlock(new Box(new Vector3(0.03f, 0.12f, 0.03f), new Vector3(0.17f, 0.2f, 0.17f))));
             ball.Colliders.Add(FluidCollider.Sphere(new Vector3(0.1f, 0.05f, 0.1f), 0.05f));
             yield return ("water poured onto a ball", ball, 0.3);
+
+            // Water poured into the bowl of Samples~/Bowl, a mesh collider baked from its OBJ file, until it brims over.
+            FluidScene bowl = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.35f, 0.4f)), s);
+            bowl.Blocks.Add(new FluidBlock(new Box(new Vector3(0.14f), new Vector3(0.26f))));
+            string package = System.IO.Path.GetDirectoryName(System.IO.Path.GetDirectoryName(ShaderCompiler.FindShaderDirectory()));
+            var (vertices, triangles) = Cli.ObjFile.Read(System.IO.Path.Combine(package, "Samples~/Bowl/bowl.obj"), "bowl");
+            float cell = 0.5f * s;
+            SignedDistanceField field = SignedDistanceField.FromMesh(vertices, triangles, bowl.Settings.SmoothingRadius + 2 * cell, cell, out Vector3 centre);
+            bowl.Colliders.Add(FluidCollider.Mesh(new Vector3(0.2f, 0.12f, 0.2f) + centre, Quaternion.Identity, field));
+            yield return ("water poured into a mesh bowl to the brim", bowl, 0.6);
         }
 
         public static Outcome Run(VulkanComputeDevice device, string name, FluidScene scene, double duration)

@@ -1,0 +1,60 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Numerics;
+
+namespace Rill.Sph.Host.Cli
+{
+    /// <summary>
+    /// The geometry of a Wavefront OBJ file: its `v` vertices and its `f` faces, polygons cut into fans of
+    /// triangles; texture and normal indices (a/b/c) and every other statement are ignored.
+    /// </summary>
+    public static class ObjFile
+    {
+        public static (List<Vector3> vertices, List<int> triangles) Read(string path, string field)
+        {
+            if (!File.Exists(path))
+                throw new UsageException($"'{field}': mesh file '{path}' does not exist");
+            var vertices = new List<Vector3>();
+            var triangles = new List<int>();
+            int line = 0;
+            foreach (string text in File.ReadLines(path))
+            {
+                line++;
+                string[] words = text.Split((char[])null, StringSplitOptions.RemoveEmptyEntries);
+                if (words.Length == 0) continue;
+                if (words[0] == "v")
+                {
+                    if (words.Length < 4 || !TryNumber(words[1], out float x) || !TryNumber(words[2], out float y) || !TryNumber(words[3], out float z))
+                        throw new UsageException($"{path}:{line}: a vertex needs three numbers: '{text}'");
+                    vertices.Add(new Vector3(x, y, z));
+                }
+                else if (words[0] == "f")
+                {
+                    if (words.Length < 4)
+                        throw new UsageException($"{path}:{line}: a face needs at least three vertices: '{text}'");
+                    var face = new int[words.Length - 1];
+                    for (int i = 1; i < words.Length; i++)
+                    {
+                        string index = words[i].Split('/')[0];
+                        if (!int.TryParse(index, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n) || n == 0)
+                            throw new UsageException($"{path}:{line}: '{words[i]}' is not a vertex index");
+                        // 1-based; negative counts back from the last vertex read.
+                        int at = n > 0 ? n - 1 : vertices.Count + n;
+                        if (at < 0 || at >= vertices.Count)
+                            throw new UsageException($"{path}:{line}: vertex {n} does not exist (there are {vertices.Count} so far)");
+                        face[i - 1] = at;
+                    }
+                    for (int i = 1; i + 1 < face.Length; i++)
+                        triangles.AddRange(new[] { face[0], face[i], face[i + 1] });
+                }
+            }
+            if (triangles.Count == 0)
+                throw new UsageException($"'{field}': mesh file '{path}' has no faces");
+            return (vertices, triangles);
+        }
+
+        static bool TryNumber(string s, out float value) => float.TryParse(s, NumberStyles.Float, CultureInfo.InvariantCulture, out value);
+    }
+}
