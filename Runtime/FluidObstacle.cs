@@ -4,17 +4,21 @@ using UnityEngine;
 namespace Rill.Sph
 {
     /// <summary>
-    /// Makes the Sphere, Box or Capsule Collider on this GameObject a collider of the fluid of the FluidSimulator it
+    /// Makes the Sphere, Box, Capsule or Mesh Collider on this GameObject a collider of the fluid of the FluidSimulator it
     /// is a child of (Documentation~/colliders.md). The simulator collects its obstacles when it starts (and on
     /// Restart) and follows them every frame: moved by a transform or an animation, they push the water. With a
     /// Rigidbody that is not kinematic, the water pushes back: the simulator applies the fluid's impulse to it
-    /// each frame (two-way coupling; the Dfsph method only).
+    /// each frame (two-way coupling; the Dfsph method only). A Mesh Collider needs its field baked first (Mesh Field,
+    /// the inspector's Bake button).
     /// </summary>
     [AddComponentMenu("Rill/Fluid Obstacle")]
     public sealed class FluidObstacle : MonoBehaviour
     {
         [Tooltip("Let a non-kinematic Rigidbody on this GameObject feel the water's pressure (Dfsph only). Off, the obstacle pushes the water and feels nothing.")]
         [SerializeField] bool twoWay = true;
+
+        [Tooltip("A Mesh Collider's signed distance field, baked from its mesh at this object's scale by the Bake button below.")]
+        [SerializeField] FluidMeshField meshField;
 
         Collider shape;
         Rigidbody body;
@@ -25,6 +29,12 @@ namespace Rill.Sph
 
         /// <summary>Whether the fluid's impulse is summed for this obstacle and applied to its Rigidbody.</summary>
         public bool TwoWay => twoWay && Body != null && !Body.isKinematic;
+
+        public FluidMeshField MeshField
+        {
+            get => meshField;
+            set => meshField = value;
+        }
 
         Rigidbody Body => body != null ? body : body = GetComponent<Rigidbody>();
 
@@ -63,14 +73,13 @@ namespace Rill.Sph
                         Mathf.Max(0.5f * capsule.height * along - radius, 0), ToCore(rotation * toAxis));
                     break;
                 }
+                case MeshCollider mesh when meshField != null && meshField.Field != null && meshField.Source == mesh.sharedMesh && meshField.BakedScale == scale:
+                    collider = FluidCollider.Mesh(ToCore(InBox(transform.position + transform.rotation * meshField.Centre)), ToCore(rotation), meshField.Field);
+                    break;
                 default:
-                    string problem = shape == null ? "has no Collider" : $"has a {shape.GetType().Name}, and only Sphere, Box and Capsule Colliders are fluid obstacles so far";
-                    if (problem != warned)
-                    {
-                        warned = problem;
-                        Debug.LogWarning($"Fluid Obstacle '{name}' {problem}; the fluid does not see it.", this);
-                    }
-                    return false;
+                    return Refuse(shape == null ? "has no Collider"
+                        : shape is MeshCollider ? "has a Mesh Collider whose field is not baked for its mesh and scale: press Bake Mesh Field in its inspector"
+                        : $"has a {shape.GetType().Name}; Sphere, Box, Capsule and Mesh Colliders are fluid obstacles");
             }
 
             Vector3 velocity, angularVelocity;
@@ -96,6 +105,16 @@ namespace Rill.Sph
             collider.AngularVelocity = ToCore(toBox * angularVelocity);
             collider.ReportsForce = TwoWay;
             return true;
+        }
+
+        bool Refuse(string problem)
+        {
+            if (problem != warned)
+            {
+                warned = problem;
+                Debug.LogWarning($"Fluid Obstacle '{name}' {problem}; the fluid does not see it.", this);
+            }
+            return false;
         }
 
         /// <summary>Gives the Rigidbody what the fluid gave the collider, from the box's frame to the world.</summary>

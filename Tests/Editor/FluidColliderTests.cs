@@ -234,5 +234,23 @@ namespace Rill.Sph.Tests
             scene.Colliders.Add(FluidCollider.Mesh(new Vector3(0.5f), Quaternion.Identity, null));
             Assert.That(scene.Validate().Select(p => p.Parameter), Does.Contain("Colliders[0].Field"));
         }
+
+        [Test]
+        public void AMeshWoundEitherWayBakesTheSameField()
+        {
+            var corners = new List<Vector3>();
+            for (int i = 0; i < 8; i++)
+                corners.Add(new Vector3((i & 1) - 0.5f, ((i >> 1) & 1) - 0.5f, ((i >> 2) & 1) - 0.5f) * 0.2f);
+            var outward = new List<int> { 0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5 };
+            var inward = new List<int>();
+            for (int k = 0; k < outward.Count; k += 3)
+                inward.AddRange(new[] { outward[k], outward[k + 2], outward[k + 1] });
+            foreach (List<int> triangles in new[] { outward, inward })
+            {
+                SignedDistanceField field = SignedDistanceField.FromMesh(corners, triangles, 0.04f, 0.01f, out _);
+                Assert.That(field.Sample(Double3.Zero).Distance, Is.EqualTo(-0.1).Within(1e-6), "the centre, a half size inside");
+                Assert.That(field.Sample(new Double3(0.13, 0, 0)).Distance, Is.EqualTo(0.03).Within(1e-6), "3 cm off a face");
+            }
+        }
     }
 }

@@ -72,12 +72,40 @@ namespace Rill.Sph.Tests
         }
 
         [Test]
-        public void AMeshColliderIsNamedAndLeftOut()
+        public void AMeshColliderWithoutABakedFieldIsNamedAndLeftOut()
         {
             FluidSimulator simulator = Simulator();
             Obstacle<MeshCollider>(Vector3.zero, Quaternion.identity, Vector3.one, out FluidObstacle obstacle);
-            UnityEngine.TestTools.LogAssert.Expect(LogType.Warning, new System.Text.RegularExpressions.Regex("only Sphere, Box and Capsule Colliders"));
+            UnityEngine.TestTools.LogAssert.Expect(LogType.Warning, new System.Text.RegularExpressions.Regex("field is not baked"));
             Assert.That(obstacle.TryDescribe(simulator, 0, out _), Is.False);
+        }
+
+        [Test]
+        public void ABakedMeshColliderIsItsMeshsSignedDistance()
+        {
+            FluidSimulator simulator = Simulator();
+            MeshCollider collider = Obstacle<MeshCollider>(Vector3.zero, Quaternion.identity, Vector3.one, out FluidObstacle obstacle);
+            // A closed cube of edge 1 in its own frame, 0.4 x 0.3 x 0.2 m once the box's scale applies.
+            var cube = new Mesh();
+            var corners = new System.Collections.Generic.List<Vector3>();
+            for (int i = 0; i < 8; i++)
+                corners.Add(new Vector3((i & 1) - 0.5f, ((i >> 1) & 1) - 0.5f, ((i >> 2) & 1) - 0.5f));
+            cube.SetVertices(corners);
+            cube.SetTriangles(new System.Collections.Generic.List<int>
+            {
+                0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5,
+            }, 0);
+            collider.sharedMesh = cube;
+            var field = ScriptableObject.CreateInstance<FluidMeshField>();
+            field.Bake(cube, obstacle.transform.lossyScale, 0.01f, 0.05f);
+            obstacle.MeshField = field;
+            Assert.That(obstacle.TryDescribe(simulator, 0, out FluidCollider c), Is.True);
+            Assert.That(c.Shape, Is.EqualTo(ColliderShape.Mesh));
+            var centre = new Double3(c.Center);
+            Assert.That(c.SignedDistance(centre).Distance, Is.EqualTo(-0.1).Within(0.005), "the thinnest half size is 0.1 m");
+            Assert.That(c.SignedDistance(centre + new Double3(0.25, 0, 0)).Distance, Is.EqualTo(0.05).Within(0.005));
+            Object.DestroyImmediate(field);
+            Object.DestroyImmediate(cube);
         }
 
         [Test]

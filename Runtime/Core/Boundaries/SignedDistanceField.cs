@@ -52,9 +52,10 @@ namespace Rill.Sph.Core
 
         /// <summary>
         /// A field baked from a closed triangle mesh (vertices in the collider's frame, three indices per triangle):
-        /// the distance to the nearest triangle, negative where the generalized winding number is above one half
+        /// the distance to the nearest triangle, negative where the generalized winding number is above one half in size
         /// (Jacobson, Kavan &amp; Sorkine-Hornung 2013, "Robust inside-outside segmentation using generalized winding
-        /// numbers"), so that small holes do not turn the field inside out. The grid covers the mesh's bounds plus margin.
+        /// numbers"), so that small holes do not turn the field inside out, and faces wound either way (OBJ files wind
+        /// counter-clockwise, Unity clockwise) give the same field. The grid covers the mesh's bounds plus margin.
         /// </summary>
         public static SignedDistanceField FromMesh(IReadOnlyList<Vector3> vertices, IReadOnlyList<int> triangles, float margin, float cell, out Vector3 centre)
         {
@@ -86,7 +87,7 @@ namespace Rill.Sph.Core
                 nearest = Math.Min(nearest, (ClosestPointOnTriangle(p, a, b, c) - p).Length);
                 solidAngle += SolidAngle(a - p, b - p, c - p);
             }
-            bool inside = solidAngle / (4 * Math.PI) > 0.5;
+            bool inside = Math.Abs(solidAngle) / (4 * Math.PI) > 0.5;
             return inside ? -nearest : nearest;
         }
 

@@ -96,6 +96,7 @@ namespace UnityEditor
         public static string GetAssetPath(Object assetObject) => throw null;
         public static string GenerateUniqueAssetPath(string path) => throw null;
         public static bool CopyAsset(string path, string newPath) => throw null;
+        public static void CreateAsset(Object asset, string path) => throw null;
     }
 
     // PrefabUtility.html (PrefabUtility.InstantiatePrefab.html)

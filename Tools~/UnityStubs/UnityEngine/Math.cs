@@ -17,6 +17,8 @@ namespace UnityEngine
         public static Vector3 operator +(Vector3 a, Vector3 b) => throw null;
         public static Vector3 operator -(Vector3 a, Vector3 b) => throw null;
         public static Vector3 operator -(Vector3 a) => throw null;
+        public static bool operator ==(Vector3 lhs, Vector3 rhs) => throw null;
+        public static bool operator !=(Vector3 lhs, Vector3 rhs) => throw null;
         public static Vector3 operator *(Vector3 a, float d) => throw null;
         public static Vector3 operator *(float d, Vector3 a) => throw null;
         public static Vector3 operator /(Vector3 a, float d) => throw null;

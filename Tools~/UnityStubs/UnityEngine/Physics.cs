@@ -33,7 +33,10 @@ namespace UnityEngine
     }
 
     // MeshCollider.html
-    public class MeshCollider : Collider { }
+    public class MeshCollider : Collider
+    {
+        public Mesh sharedMesh { get => throw null; set => throw null; }
+    }
 
     // ForceMode.html
     public enum ForceMode

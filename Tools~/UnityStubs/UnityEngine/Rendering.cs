@@ -25,6 +25,9 @@ namespace UnityEngine
         public void SetTriangles(List<int> triangles, int submesh) => throw null;
         public void RecalculateBounds() => throw null;
         public uint GetIndexCount(int submesh) => throw null;
+        public Vector3[] vertices { get => throw null; set => throw null; }
+        public int[] triangles { get => throw null; set => throw null; }
+        public bool isReadable => throw null;
     }
 
     // Material.html
