@@ -90,6 +90,33 @@ namespace Rill.Sph.Host.Validation
             return outcome;
         }
 
+        /// <summary>
+        /// A piston pushing water along a tube without gravity, where nothing else pushes along the tube: the water's
+        /// momentum against the impulse the piston's boundary term gave it (ColliderForces.compute), with the clamp's catches.
+        /// </summary>
+        public static (double momentum, double impulse, long catches, int particles) Piston(VulkanComputeDevice device, CaseSize size)
+        {
+            float s = size == CaseSize.Full ? 0.005f : 0.01f;
+            FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.06f, 0.06f)), s);
+            scene.Settings.Gravity = Vector3.Zero;
+            scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.06f, 0, 0), new Vector3(0.26f, 0.06f, 0.06f))));
+            scene.Colliders.Add(FluidCollider.Box(new Vector3(0.045f, 0.03f, 0.03f), new Vector3(0.01f, 0.05f, 0.05f)).Moving(new Vector3(0.5f, 0, 0)).Reporting());
+            using var solver = new FluidSolver(device, scene);
+            var impulses = new Vector3[1];
+            var angular = new Vector3[1];
+            double impulse = 0;
+            while (solver.SimulatedTime < 0.1)
+            {
+                solver.Step(5);
+                solver.ReadColliderImpulses(impulses, angular);
+                impulse += impulses[0].X;
+            }
+            ParticleState state = solver.ReadState();
+            double momentum = state.Velocities.Sum(v => (double)v.X) * scene.Settings.ParticleMass;
+            var (penetrations, spray) = solver.ClampCatches;
+            return (momentum, impulse, penetrations + spray, solver.ParticleCount);
+        }
+
         public sealed class Floating
         {
             public double BodyDensity, Draught, ArchimedesDraught, BottomAboveFloor, FinalSpeed, WallSeconds;
@@ -167,6 +194,15 @@ namespace Rill.Sph.Host.Validation
                     },
                 };
             }
+
+            var piston = Piston(device, size);
+            double mismatch = Math.Abs(piston.momentum + piston.impulse) / Math.Abs(piston.momentum);
+            yield return new CaseResult("moving wall: piston's impulse against the water's momentum",
+                $"momentum {piston.momentum:0.00000} kg m/s, impulse {-piston.impulse:0.00000} N s ({100 * mismatch:0.###} %), {piston.catches} clamp catches",
+                "within 5 %", mismatch <= 0.05 && piston.catches == 0)
+            {
+                Data = { ["momentum"] = piston.momentum, ["impulse"] = piston.impulse, ["catches"] = piston.catches, ["particles"] = piston.particles },
+            };
 
             double settle = size == CaseSize.Full ? 1.5 : 0.6;
             Floating light = Float(device, 500, settle), heavy = Float(device, 2000, settle);

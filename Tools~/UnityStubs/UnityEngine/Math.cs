@@ -79,6 +79,8 @@ namespace UnityEngine
         public const float PI = 3.14159274F;
         public const float Deg2Rad = 0.0174532924F;
         public static float Abs(float f) => throw null;
+        public static float Sin(float f) => throw null;
+        public static float Cos(float f) => throw null;
         public static float Sqrt(float f) => throw null;
         public static float Max(float a, float b) => throw null;
     }

@@ -28,6 +28,13 @@ namespace UnityEngine
         public Vector3[] vertices { get => throw null; set => throw null; }
         public int[] triangles { get => throw null; set => throw null; }
         public bool isReadable => throw null;
+        public void RecalculateNormals() => throw null;
+    }
+
+    // MeshFilter.html
+    public sealed class MeshFilter : Component
+    {
+        public Mesh sharedMesh { get => throw null; set => throw null; }
     }
 
     // Material.html
