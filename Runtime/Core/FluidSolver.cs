@@ -300,7 +300,8 @@ namespace Rill.Sph.Core
             var ids = new uint[ParticleCount];
             neighbourCounts.GetData(slots);
             particles.SortedIds.GetData(ids);
-            var byId = new NeighbourCount[emission?.NextId ?? (uint)ParticleCount];
+            // Indexed by id: drained ones leave gaps, and without emitters no id reaches the capacity.
+            var byId = new NeighbourCount[emission?.NextId ?? (uint)Capacity];
             for (int i = 0; i < slots.Length; i++)
                 byId[ids[i]] = slots[i];
             return byId;

@@ -73,6 +73,54 @@ namespace Rill.Sph.Tests.Host
         }
 
         /// <summary>
+        /// The neighbour grid after a drain holds every pair within h of the particles left exactly once, and
+        /// no drained particle: the invariant of NeighbourSearchTests, with particles gone. Coordinates are
+        /// multiples of 1/256 and the drains' bounds too, so every comparison is exact on any device.
+        /// </summary>
+        [TestCase(NeighbourSort.Counting)]
+        [TestCase(NeighbourSort.Bitonic)]
+        public void AfterADrainEveryPairOfTheRestIsVisitedOnce(NeighbourSort sort)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(4f)) };
+            scene.Settings.SmoothingRadius = 1f;
+            scene.Settings.ParticleSpacing = 0.5f;
+            scene.Settings.Gravity = Vector3.Zero;
+            scene.Settings.Sort = sort;
+            var random = new Random(17);
+            float Quantise(double x) => (float)(Math.Round(x * 256) / 256);
+            for (int i = 0; i < 1500; i++)
+                scene.Particles.Add(new FluidParticle(new Vector3(Quantise(4 * random.NextDouble()), Quantise(4 * random.NextDouble()), Quantise(4 * random.NextDouble()))));
+            scene.Drains.Add(Drain.Box(new Vector3(1f, 1f, 2f), new Vector3(1.5f, 2f, 4f)));
+            scene.Drains.Add(Drain.Sphere(new Vector3(3f, 3f, 3f), 0.75f));
+            var p = scene.Particles.Select(q => q.Position).ToList();
+            var left = Enumerable.Range(0, p.Count).Where(i => !scene.Drains.Any(d => d.Contains(p[i]))).ToList();
+            Assert.That(left.Count, Is.InRange(500, 1400));
+
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            NeighbourCount[] gpu = solver.CountNeighbours();
+            Assert.That(solver.ParticleCount, Is.EqualTo(left.Count));
+            var kept = new HashSet<int>(left);
+            for (int i = 0; i < p.Count; i++)
+            {
+                var expected = new NeighbourCount();
+                if (kept.Contains(i))
+                    foreach (int j in left)
+                    {
+                        Vector3 d = p[i] - p[j];
+                        if (j == i || Vector3.Dot(d, d) >= 1f) continue;
+                        expected.WithinRadius++;
+                        unchecked
+                        {
+                            expected.IdSum += (uint)j;
+                            expected.IdHashSum += NeighbourCount.HashId((uint)j);
+                        }
+                    }
+                Assert.That((gpu[i].WithinRadius, gpu[i].IdSum, gpu[i].IdHashSum), Is.EqualTo((expected.WithinRadius, expected.IdSum, expected.IdHashSum)),
+                    $"particle {i} at {p[i]}" + (kept.Contains(i) ? "" : ", drained"));
+            }
+        }
+
+        /// <summary>
         /// The mass that crosses a plane a few spacings below a nozzle per second, once the jet is through it, is
         /// rate x particle mass within 2 %: the particles leave at the rate and none goes back.
         /// </summary>
@@ -205,9 +253,8 @@ namespace Rill.Sph.Tests.Host
             var compiled = (VulkanComputeShader)Gpu.Device.LoadShader(shader);
             SpirvReflection reflection = compiled.Reflect(compiled.FindKernel(kernel));
             SpirvBinding block = reflection.Bindings.Single(b => b.Name == "DrainConstants");
-            var fields = typeof(DrainConstants).GetFields().Where(f => !f.IsStatic).Select(f => (int)Marshal.OffsetOf<DrainConstants>(f.Name)).ToList();
-            Assert.That(block.Members.Select(m => m.offset), Is.EqualTo(fields));
-            Assert.That(block.Members[0].name, Is.EqualTo(nameof(DrainConstants.DrainCount)));
+            var fields = typeof(DrainConstants).GetFields().Where(f => !f.IsStatic).Select(f => (f.Name, (int)Marshal.OffsetOf<DrainConstants>(f.Name))).ToList();
+            Assert.That(block.Members, Is.EqualTo(fields), "names and offsets, in order");
             Assert.That(reflection.Bindings.Single(b => b.Name == "DrainVolumes").ArrayStride, Is.EqualTo(Marshal.SizeOf<DrainVolume>()));
             Assert.That(Marshal.SizeOf<DrainConstants>() % 16, Is.EqualTo(0));
         }

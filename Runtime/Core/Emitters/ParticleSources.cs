@@ -26,7 +26,7 @@ namespace Rill.Sph.Core
     public struct DrainConstants
     {
         public uint DrainCount;
-        public uint Padding0, Padding1, Padding2;
+        public uint DrainPadding0, DrainPadding1, DrainPadding2;
     }
 
     /// <summary>The drains of a scene on the GPU, read by the sorts' draining kernels.</summary>

@@ -27,7 +27,7 @@ namespace Rill.Sph.Host.Validation
 
         /// <summary>
         /// A small basin that two nozzles (one endless, one with a window) and a box emitter fill and a floor drain and a
-        /// sphere drain empty, so that particles come and go all along: a few hundred live.
+        /// sphere drain empty, so that particles come and go all along.
         /// </summary>
         public static FluidScene AccountingScene(NeighbourSort sort = NeighbourSort.Counting)
         {
@@ -38,9 +38,9 @@ namespace Rill.Sph.Host.Validation
             scene.Emitters.Add(Emitter.Nozzle(new Vector3(0.08f, 0.32f, 0.08f), -Vector3.UnitY, 0.02f, 1f, 120f));
             scene.Emitters.Add(Emitter.Nozzle(new Vector3(0.2f, 0.3f, 0.08f), new Vector3(0.3f, -1f, 0), 0.02f, 1f, 200f, 0.5f, 8f));
             scene.Emitters.Add(Emitter.Box(new Vector3(0.15f, 0.34f, 0.08f), new Vector3(0.04f, 0.04f, 0.04f), new Vector3(0, -0.8f, 0), 150f, 2f, 20f));
-            scene.Drains.Add(Drain.Box(new Vector3(0.24f, 0.015f, 0.08f), new Vector3(0.12f, 0.03f, 0.16f)));
-            scene.Drains.Add(Drain.Sphere(new Vector3(0.03f, 0.03f, 0.03f), 0.035f));
-            scene.Capacity = 3000;
+            scene.Drains.Add(Drain.Box(new Vector3(0.25f, 0.015f, 0.08f), new Vector3(0.06f, 0.03f, 0.06f)));
+            scene.Drains.Add(Drain.Sphere(new Vector3(0.03f, 0.03f, 0.03f), 0.03f));
+            scene.Capacity = 1200;
             return scene;
         }
 
