@@ -157,6 +157,10 @@ namespace Rill.Sph.Core
             var problems = new List<SettingsProblem>(newSettings.Validate());
             if (problems.Count == 0)
                 CellGrid.CheckCellCount(Container, newSettings.SmoothingRadius, problems);
+            // The emitters' lattices and rate limits were laid out at the spacing the solver started with.
+            if (emission != null && newSettings.ParticleSpacing != settings.ParticleSpacing)
+                problems.Add(new SettingsProblem(nameof(FluidSettings.ParticleSpacing), newSettings.ParticleSpacing,
+                    $"{settings.ParticleSpacing}, the spacing the emitters were laid out at: build a new solver to change it"));
             if (problems.Count > 0)
                 throw new FluidSettingsException(problems);
 

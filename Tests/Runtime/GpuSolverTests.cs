@@ -1,3 +1,4 @@
+using System.Linq;
 using NUnit.Framework;
 using Rill.Sph.Core;
 using UnityEngine;
@@ -42,6 +43,30 @@ namespace Rill.Sph.Tests
             solver.Step(100);
             reference.Step(100);
             TestScenes.AssertPositionsMatch(solver.ReadState(), reference, 0.01 * scene.Settings.SmoothingRadius);
+        }
+
+        /// <summary>
+        /// The emitting and draining kernels as this platform's compiler builds them, and the live-count readback
+        /// at an offset through GraphicsBuffer.GetData: the count stays initial + emitted - drained, ids unique.
+        /// </summary>
+        [Test]
+        public void EmittersAndDrainsKeepTheCount([Values] NeighbourSort sort)
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings.Sort = sort;
+            scene.Emitters.Add(Emitter.Nozzle(new System.Numerics.Vector3(0.12f, 0.25f, 0.12f), -System.Numerics.Vector3.UnitY, 0.02f, 1f, 200f, 0, 0.06f));
+            scene.Drains.Add(Drain.Sphere(new System.Numerics.Vector3(0.03f, 0.03f, 0.03f), 0.04f));
+            using var solver = new FluidSolver(device, scene);
+            int initial = solver.ParticleCount;
+            for (int step = 0; step < 200; step++)
+            {
+                solver.Step();
+                Assert.That(solver.ParticleCount, Is.EqualTo(initial + solver.Emitted - solver.Drained), $"step {step}");
+            }
+            Assert.That(solver.Emitted, Is.EqualTo(scene.Emitters[0].Total));
+            Assert.That(solver.Drained, Is.GreaterThan(0));
+            ParticleState state = solver.ReadState();
+            Assert.That(state.Ids.Distinct().Count(), Is.EqualTo(solver.ParticleCount));
         }
     }
 }

@@ -163,6 +163,8 @@ namespace Rill.Sph.Tests.Host
             var (kernels, readbacks) = CountWork(plain);
             Assert.That(kernels.Keys.Where(k => k.StartsWith("Emitters.") || k.EndsWith("Draining")), Is.Empty);
             Assert.That(readbacks, Is.Zero, "readbacks in 10 fixed-step Muller2003 substeps");
+            // What Rill dispatched per substep before emitters existed: the counting sort's five, density, forces, integrate.
+            Assert.That(kernels.Values.Sum(), Is.EqualTo(10 * 8), string.Join(", ", kernels.Select(k => $"{k.Key} {k.Value}")));
 
             FluidScene busy = plain.Clone();
             busy.Emitters.Add(Emitter.Box(new Vector3(0.12f, 0.25f, 0.12f), new Vector3(0.04f, 0.04f, 0.04f), Vector3.Zero, 800f, 0, 0.05f));
@@ -235,6 +237,20 @@ namespace Rill.Sph.Tests.Host
             for (int i = 0; i < state.Count; i++)
                 for (int j = i + 1; j < state.Count; j++)
                     Assert.That((state.Positions[i] - state.Positions[j]).Length(), Is.GreaterThan(0.7f * s), $"particles {state.Ids[i]} and {state.Ids[j]}");
+        }
+
+        [Test]
+        public void ANewSpacingIsRefusedOnceEmittersAreLaidOut()
+        {
+            using var solver = new FluidSolver(Gpu.Device, NozzleOverDrain());
+            FluidSettings finer = solver.Settings;
+            finer.ParticleSpacing = 0.015f;
+            finer.SmoothingRadius = 0.03f;
+            var e = Assert.Throws<FluidSettingsException>(() => solver.ApplySettings(finer));
+            Assert.That(e.Message, Does.Contain("ParticleSpacing = 0.015").And.Contain("build a new solver"));
+            FluidSettings viscous = solver.Settings;
+            viscous.Viscosity = 0.05f;
+            Assert.DoesNotThrow(() => solver.ApplySettings(viscous));
         }
 
         [Test]
