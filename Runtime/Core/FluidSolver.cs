@@ -230,6 +230,10 @@ namespace Rill.Sph.Core
             var problems = new List<SettingsProblem>(newSettings.Validate());
             if (problems.Count == 0)
                 CellGrid.CheckCellCount(Container, newSettings.SmoothingRadius, problems);
+            // The emitters' lattices and rate limits were laid out at the spacing the solver started with.
+            if (emission != null && newSettings.ParticleSpacing != settings.ParticleSpacing)
+                problems.Add(new SettingsProblem(nameof(FluidSettings.ParticleSpacing), newSettings.ParticleSpacing,
+                    $"{settings.ParticleSpacing}, the spacing the emitters were laid out at: build a new solver to change it"));
             if (problems.Count > 0)
                 throw new FluidSettingsException(problems);
 
@@ -392,7 +396,8 @@ namespace Rill.Sph.Core
             var ids = new uint[ParticleCount];
             neighbourCounts.GetData(slots);
             particles.SortedIds.GetData(ids);
-            var byId = new NeighbourCount[emission?.NextId ?? (uint)ParticleCount];
+            // Indexed by id: drained ones leave gaps, and without emitters no id reaches the capacity.
+            var byId = new NeighbourCount[emission?.NextId ?? (uint)Capacity];
             for (int i = 0; i < slots.Length; i++)
                 byId[ids[i]] = slots[i];
             return byId;
