@@ -16,7 +16,7 @@ namespace Rill.Sph
     public sealed class FluidSimulator : MonoBehaviour
     {
         /// <summary>The .compute assets the GPU solver loads, by asset name.</summary>
-        public static readonly string[] ShaderNames = { "CountingSort", "NeighbourGrid", "Density", "Forces", "Wcsph", "Dfsph", "Viscosity", "Integrate", "TimeStep" };
+        public static readonly string[] ShaderNames = { "CountingSort", "NeighbourGrid", "NeighbourList", "Density", "Forces", "Wcsph", "Dfsph", "Viscosity", "Integrate", "TimeStep" };
 
         [Tooltip("The fluid's parameters. Empty uses the defaults (the Water preset).")]
         [SerializeField] FluidSettingsAsset settings;

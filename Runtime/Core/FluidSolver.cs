@@ -24,6 +24,8 @@ namespace Rill.Sph.Core
         PressureSolver method;
         double fixedStepTime;
         SpatialSort spatialSort;
+        NeighbourList neighbourList;
+        bool listNeighbours = true;
         FluidSettings settings;
         CellGrid grid;
         bool disposed;
@@ -75,6 +77,7 @@ namespace Rill.Sph.Core
                 Ids.SetData(ids);
 
                 WriteConstants();
+                CreateNeighbourList();
                 CreateMethod();
                 CreateSpatialSort();
             }
@@ -120,7 +123,7 @@ namespace Rill.Sph.Core
         {
             get
             {
-                long total = spatialSort.Bytes;
+                long total = spatialSort.Bytes + neighbourList.Bytes;
                 foreach (IComputeBuffer b in owned)
                     total += (long)b.Count * b.Stride;
                 return (total - spatialSort.CellTableBytes, spatialSort.CellTableBytes);
@@ -138,6 +141,7 @@ namespace Rill.Sph.Core
                 throw new FluidSettingsException(problems);
 
             bool regrid = newSettings.SmoothingRadius != settings.SmoothingRadius || newSettings.Sort != settings.Sort;
+            bool relist = (listNeighbours && NeighbourList.Fits(newSettings)) != neighbourList.Words > 0;
             bool newMethod = newSettings.Method != settings.Method;
             settings = newSettings.Clone();
             grid = new CellGrid(Container, settings.SmoothingRadius);
@@ -153,8 +157,15 @@ namespace Rill.Sph.Core
             }
             if (regrid)
                 spatialSort.Dispose();
+            if (relist)
+            {
+                neighbourList.Dispose();
+                CreateNeighbourList();
+            }
             if (regrid || newMethod)
                 CreateSpatialSort();
+            else if (relist)
+                Bind();
         }
 
         public void Step(int substeps = 1)
@@ -166,6 +177,7 @@ namespace Rill.Sph.Core
             for (int s = 0; s < substeps; s++)
             {
                 spatialSort.Build();
+                neighbourList.Build(spatialSort.CellStarts);
                 method.Substep(settings);
                 if (!clocked)
                     fixedStepTime += settings.TimeStep;
@@ -220,7 +232,42 @@ namespace Rill.Sph.Core
         /// Sorts the current positions and counts, per particle id, what the neighbour search visits.
         /// A diagnostic: it changes no particle state.
         /// </summary>
-        public NeighbourCount[] CountNeighbours()
+        public NeighbourCount[] CountNeighbours() => Count("CountNeighbours");
+
+        /// <summary>
+        /// Sorts the current positions, lists their neighbours, and counts, per particle id, the neighbours a
+        /// pass reads: from the list, or from the rows where a particle overflowed it (Candidates = WithinRadius).
+        /// A diagnostic: it changes no particle state.
+        /// </summary>
+        public NeighbourCount[] CountListedNeighbours() => Count("CountListedNeighbours");
+
+        /// <summary>Words per particle of the neighbour list; 0 when it is off.</summary>
+        public int NeighbourListWords => neighbourList.Words;
+
+        /// <summary>
+        /// Whether the passes read a neighbour list built once per substep (on by default wherever the settings
+        /// let it fit, NeighbourList.Fits) or search the cells each time. Either way they add the same terms in
+        /// the same order, so the results are the same bit for bit; off saves NeighbourList.ListWords * 4 bytes per
+        /// particle and costs time.
+        /// </summary>
+        public bool ListNeighbours
+        {
+            get => listNeighbours;
+            set
+            {
+                ThrowIfDisposed();
+                if (value == listNeighbours) return;
+                listNeighbours = value;
+                neighbourList.Dispose();
+                CreateNeighbourList();
+                Bind();
+            }
+        }
+
+        /// <summary>Particles whose neighbours did not fit in the list the last substep (or count) built; the passes search the rows for them.</summary>
+        public int NeighbourListOverflows() => neighbourList.CountOverflows();
+
+        NeighbourCount[] Count(string kernelName)
         {
             ThrowIfDisposed();
             if (neighbourStats == null)
@@ -228,14 +275,16 @@ namespace Rill.Sph.Core
                 neighbourStats = device.LoadShader("NeighbourStats");
                 neighbourCounts = Create(ComputeBufferKind.Structured, ParticleCount, 16);
             }
-            int kernel = neighbourStats.FindKernel("CountNeighbours");
+            int kernel = neighbourStats.FindKernel(kernelName);
             neighbourStats.SetConstantBuffer("FluidConstants", particles.Constants);
             neighbourStats.SetBuffer(kernel, "CellStarts", CellStarts);
             neighbourStats.SetBuffer(kernel, "SortedPositions", particles.SortedPositions);
             neighbourStats.SetBuffer(kernel, "SortedIds", particles.SortedIds);
             neighbourStats.SetBuffer(kernel, "NeighbourCounts", neighbourCounts);
+            neighbourList.Bind(neighbourStats, kernel);
 
             spatialSort.Build();
+            neighbourList.Build(spatialSort.CellStarts);
             neighbourStats.Dispatch(kernel, SubstepContext.GroupsFor(ParticleCount, neighbourStats, kernel), 1, 1);
 
             var slots = new NeighbourCount[ParticleCount];
@@ -253,6 +302,7 @@ namespace Rill.Sph.Core
             if (disposed) return;
             disposed = true;
             spatialSort?.Dispose();
+            neighbourList?.Dispose();
             method?.Dispose();
             context?.Clock?.Dispose();
             foreach (IComputeBuffer b in owned)
@@ -275,6 +325,12 @@ namespace Rill.Sph.Core
             if (context.Clock != null || !method.UsesClock(settings)) return false;
             context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
             return true;
+        }
+
+        void CreateNeighbourList()
+        {
+            neighbourList = new NeighbourList(device, particles, listNeighbours && NeighbourList.Fits(settings));
+            context.Neighbours = neighbourList;
         }
 
         void CreateSpatialSort()

@@ -33,6 +33,9 @@ namespace Rill.Sph.Core
         public IComputeBuffer Penetrations { get; internal set; }
 
         public IComputeBuffer CellStarts { get; internal set; }
+
+        /// <summary>This substep's neighbours of every sorted slot, listed after the sort.</summary>
+        public NeighbourList Neighbours { get; internal set; }
         public StepClock Clock { get; internal set; }
         public Integrator Integrator { get; internal set; }
 
@@ -53,11 +56,12 @@ namespace Rill.Sph.Core
             return Math.Max(1, (threads + size - 1) / size);
         }
 
-        /// <summary>Binds what every neighbour pass reads: the constants, the cell table and the sorted positions.</summary>
+        /// <summary>Binds what every neighbour pass reads: the cell table, the neighbour list and the sorted positions.</summary>
         public void BindNeighbourPass(IComputeShader shader, int kernel)
         {
             shader.SetBuffer(kernel, "CellStarts", CellStarts);
             shader.SetBuffer(kernel, "SortedPositions", Particles.SortedPositions);
+            Neighbours.Bind(shader, kernel);
         }
     }
 }

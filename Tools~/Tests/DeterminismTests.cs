@@ -35,7 +35,7 @@ namespace Rill.Sph.Tests.Host
             return (solver.ReadState(), slots);
         }
 
-        static void AssertBitIdentical(ParticleState a, ParticleState b, string what)
+        internal static void AssertBitIdentical(ParticleState a, ParticleState b, string what)
         {
             Assert.That(a.Positions.Length, Is.EqualTo(b.Positions.Length));
             for (int i = 0; i < a.Positions.Length; i++)

@@ -7,17 +7,20 @@ using Rill.Sph.Core;
 namespace Rill.Sph.Tests.Host
 {
     /// <summary>
-    /// Every pair within h is visited exactly once: per particle, the GPU's count, id sum and hashed id
-    /// sum of its neighbours equal brute force. Coordinates are multiples of 1/256 in a box of side 4
+    /// Every pair within h is visited exactly once, by the cell search and through the neighbour list
+    /// (Shaders/Common/NeighbourList.hlsl): per particle, the GPU's count, id sum and hashed id sum of
+    /// its neighbours equal brute force. Coordinates are multiples of 1/256 in a box of side 4
     /// with h = 1, so every squared distance is exact in float on any device.
     /// </summary>
     public class NeighbourSearchTests
     {
         const float H = 1f;
 
-        static FluidScene Scene(IEnumerable<Vector3> positions, float boxSize = 4f)
+        static FluidScene Scene(IEnumerable<Vector3> positions, float boxSize = 4f) => Scene(positions, new Vector3(boxSize));
+
+        static FluidScene Scene(IEnumerable<Vector3> positions, Vector3 boxSize)
         {
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(boxSize)) };
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, boxSize) };
             scene.Settings.SmoothingRadius = H;
             scene.Settings.ParticleSpacing = H / 2;
             scene.Settings.Gravity = Vector3.Zero;
@@ -28,41 +31,60 @@ namespace Rill.Sph.Tests.Host
 
         static float Quantise(double x) => (float)(Math.Round(x * 256) / 256);
 
-        static void AssertMatchesBruteForce(FluidScene scene)
+        /// <summary>Checks the cell search and the neighbour list (with its fallback) against brute force; returns how many particles overflowed the list.</summary>
+        static int AssertMatchesBruteForce(FluidScene scene)
         {
+            int overflows = 0;
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })
             {
                 scene.Settings.Sort = sort;
                 using var solver = new FluidSolver(Gpu.Device, scene);
                 AssertMatchesBruteForce(scene, solver.CountNeighbours(), sort);
+                Assert.That(solver.NeighbourListWords, Is.GreaterThan(0), "the scenes' h / spacing lets the neighbour list fit");
+                AssertMatchesBruteForce(scene, solver.CountListedNeighbours(), sort);
+                overflows = solver.NeighbourListOverflows();
             }
+            return overflows;
         }
 
+        // Every pair closer than h in x is tested, so that scenes of tens of thousands of particles stay quick:
+        // a pair further apart in x is further apart than h.
         static void AssertMatchesBruteForce(FluidScene scene, NeighbourCount[] gpu, NeighbourSort sort)
         {
             var p = scene.Particles;
+            var byX = new int[p.Count];
+            for (int i = 0; i < byX.Length; i++) byX[i] = i;
+            Array.Sort(byX, (a, b) => p[a].Position.X.CompareTo(p[b].Position.X));
+            var expected = new NeighbourCount[p.Count];
             long pairs = 0;
+            for (int a = 0; a < byX.Length; a++)
+            for (int b = a + 1; b < byX.Length && p[byX[b]].Position.X - p[byX[a]].Position.X < H; b++)
+            {
+                int i = byX[a], j = byX[b];
+                Vector3 d = p[i].Position - p[j].Position;
+                if (Vector3.Dot(d, d) >= H * H) continue;
+                Add(ref expected[i], (uint)j);
+                Add(ref expected[j], (uint)i);
+                pairs += 2;
+            }
             for (int i = 0; i < p.Count; i++)
             {
-                var expected = new NeighbourCount();
-                for (int j = 0; j < p.Count; j++)
-                {
-                    Vector3 d = p[i].Position - p[j].Position;
-                    if (j == i || Vector3.Dot(d, d) >= H * H) continue;
-                    expected.WithinRadius++;
-                    unchecked
-                    {
-                        expected.IdSum += (uint)j;
-                        expected.IdHashSum += NeighbourCount.HashId((uint)j);
-                    }
-                }
-                pairs += expected.WithinRadius;
                 Assert.That((gpu[i].WithinRadius, gpu[i].IdSum, gpu[i].IdHashSum),
-                    Is.EqualTo((expected.WithinRadius, expected.IdSum, expected.IdHashSum)), $"{sort} sort: particle {i} at {p[i].Position}");
+                    Is.EqualTo((expected[i].WithinRadius, expected[i].IdSum, expected[i].IdHashSum)), $"{sort} sort: particle {i} at {p[i].Position}");
                 Assert.That(gpu[i].Candidates, Is.GreaterThanOrEqualTo(gpu[i].WithinRadius));
             }
             if (p.Count > 1)
                 Assert.That(pairs, Is.GreaterThan(0), "the case has no pairs to find");
+        }
+
+        static void Add(ref NeighbourCount count, uint id)
+        {
+            unchecked
+            {
+                count.WithinRadius++;
+                count.IdSum += id;
+                count.IdHashSum += NeighbourCount.HashId(id);
+            }
         }
 
         [TestCase(1)]
@@ -136,6 +158,40 @@ namespace Rill.Sph.Tests.Host
                 positions.Add(new Vector3(i * 0.25f, 4, j * 0.25f));
             }
             AssertMatchesBruteForce(Scene(positions));
+        }
+
+        [Test]
+        public void ParticlesThatOverflowTheListAreSearchedInTheCells()
+        {
+            // A jittered lattice at spacing h / 2 fits the list; a clump of 64 particles within 0.1 h puts
+            // more than a row's 32 candidates in front of the neighbours of every particle near it.
+            var random = new Random(11);
+            var positions = new List<Vector3>();
+            for (int z = 0; z < 8; z++)
+            for (int y = 0; y < 8; y++)
+            for (int x = 0; x < 8; x++)
+                positions.Add(new Vector3(Quantise(0.25 + 0.5 * x + 0.1 * (random.NextDouble() - 0.5)),
+                                          Quantise(0.25 + 0.5 * y + 0.1 * (random.NextDouble() - 0.5)),
+                                          Quantise(0.25 + 0.5 * z + 0.1 * (random.NextDouble() - 0.5))));
+            for (int k = 0; k < 64; k++)
+                positions.Add(new Vector3(Quantise(2 + 0.1 * random.NextDouble()), Quantise(2 + 0.1 * random.NextDouble()), Quantise(2 + 0.1 * random.NextDouble())));
+
+            int overflows = AssertMatchesBruteForce(Scene(positions));
+            Assert.That(overflows, Is.InRange(64, positions.Count / 2), "the clump and its surroundings overflow, the rest of the lattice is listed");
+        }
+
+        [Test]
+        public void NeighboursMoreThan32767SlotsApartAreSearchedInTheCells()
+        {
+            // Two particles either side of the cell face z = h, with a plane of 33,124 particles (none of them
+            // within h of another) between them in the sorted order, which runs x, then y, then z.
+            var positions = new List<Vector3> { new Vector3(0.25f, 0.25f, 0.953125f), new Vector3(0.25f, 0.25f, 1.046875f) };
+            for (int y = 0; y < 182; y++)
+            for (int x = 0; x < 182; x++)
+                positions.Add(new Vector3(0.5f + 1.0625f * x, 0.5f + 1.0625f * y, 0.5f));
+
+            int overflows = AssertMatchesBruteForce(Scene(positions, new Vector3(194, 194, 2)));
+            Assert.That(overflows, Is.InRange(2, 10), "the pair and the plane's corner particles next to it overflow");
         }
     }
 }

@@ -78,6 +78,7 @@ namespace Rill.Sph.Tests.Host
             shader.SetConstantBuffer("FluidConstants", constants);
             shader.SetBuffer(kernel, "SortedPositions", float3s);
             shader.SetBuffer(kernel, "CellStarts", scalars);
+            shader.SetBuffer(kernel, "NeighbourList", scalars);
             shader.SetBuffer(kernel, "Densities", scalars);
             var error = Assert.Throws<InvalidOperationException>(() => shader.Dispatch(kernel, 1, 1, 1));
             Assert.That(error.Message, Does.Contain("SortedPositions has stride 12").And.Contain("16 bytes"));

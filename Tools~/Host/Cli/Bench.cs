@@ -76,6 +76,8 @@ namespace Rill.Sph.Host.Cli
                     var perPair = (Dictionary<string, double>)row["nsPerPairPerPass"];
                     if (perPair.Count > 0)
                         stdout.WriteLine($"{"",42}ns per neighbour pair per pass: {string.Join(", ", perPair.Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.0}"))}");
+                    stdout.WriteLine($"{"",42}neighbour list: " + ((int)row["neighbourListWords"] == 0 ? "off (every pass searches the cells)"
+                        : $"{4 * (int)row["neighbourListWords"]} B per particle, {100 * (double)row["neighbourListOverflowShare"]:0.00}% of particles overflowed it at the last step"));
                 }
 
             string path = Path.Combine(outDir, "bench.json");
@@ -154,6 +156,7 @@ namespace Rill.Sph.Host.Cli
             var kernels = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / steps);
             var dispatches = device.Timings.ToDictionary(t => t.Key, t => t.Value.Dispatches);
             var (particleBytes, cellBytes) = solver.MemoryBytes;
+            double overflowShare = (double)solver.NeighbourListOverflows() / solver.ParticleCount;
             NeighbourCount[] counts = solver.CountNeighbours();
             double pairs = counts.Sum(c => (double)c.WithinRadius);
             // Per dispatch, so that an iterative method's passes count one by one; the pairs are ordered
@@ -173,6 +176,8 @@ namespace Rill.Sph.Host.Cli
                 ["meanNeighbours"] = counts.Average(c => (double)c.WithinRadius),
                 ["meanCandidates"] = counts.Average(c => (double)c.Candidates),
                 ["bytesPerParticle"] = (double)particleBytes / solver.ParticleCount,
+                ["neighbourListWords"] = solver.NeighbourListWords,
+                ["neighbourListOverflowShare"] = overflowShare,
                 ["cellTableBytes"] = cellBytes,
                 ["cells"] = solver.Grid.CellCount,
                 ["dfsphIterations"] = solver.Method == PressureMethod.Dfsph

@@ -151,6 +151,7 @@ namespace Rill.Sph.Host.Cli
                 stdout.WriteLine($"Dfsph iterations per step: {run.Iterations.density:0.##} density, {run.Iterations.divergence:0.##} divergence" +
                                  (run.Iterations.atLimit > 0 ? $", {run.Iterations.atLimit} solves stopped at MaxIterations" : ""));
             stdout.WriteLine($"NaN particles: {d.NanCount}, outside the container: {d.OutsideCount}");
+            stdout.WriteLine($"neighbour list: at most {100 * run.MaxListOverflowShare:0.##}% of particles overflowed it (their passes searched the cells)");
             foreach (var k in run.KernelMillisecondsPerStep.OrderByDescending(k => k.Value))
                 stdout.WriteLine($"  {k.Key,-34} {k.Value,8:0.000} ms/step");
             stdout.WriteLine($"wrote {reportPath}" + (dump ? ", particles.csv" : "") + (image ? ", side.png" : "") + (movie ? ", movie.webp, still.png" : ""));

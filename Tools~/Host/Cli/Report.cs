@@ -28,6 +28,7 @@ namespace Rill.Sph.Host.Cli
                 ["iterations"] = s.Method == PressureMethod.Dfsph
                     ? new Dictionary<string, double> { ["densityPerStep"] = run.Iterations.density, ["divergencePerStep"] = run.Iterations.divergence, ["solvesAtMaxIterations"] = run.Iterations.atLimit }
                     : null,
+                ["maxNeighbourListOverflowShare"] = run.MaxListOverflowShare,
                 ["msPerStep"] = new Dictionary<string, double>
                 {
                     ["median"] = Simulation.Percentile(run.StepMilliseconds, 0.5),

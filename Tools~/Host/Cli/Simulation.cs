@@ -25,6 +25,8 @@ namespace Rill.Sph.Host.Cli
         public (double shortest, double longest) AdaptiveStepRange;
         /// <summary>Dfsph: mean iterations per substep of each solve, and the solves that stopped at MaxIterations.</summary>
         public (double density, double divergence, long atLimit) Iterations;
+        /// <summary>The largest share of particles whose neighbours overflowed the neighbour list, over the samples.</summary>
+        public double MaxListOverflowShare;
         public readonly List<double> StepMilliseconds = new List<double>();
         public Dictionary<string, double> KernelMillisecondsPerStep = new Dictionary<string, double>();
         public readonly List<Sample> History = new List<Sample>();
@@ -67,6 +69,7 @@ namespace Rill.Sph.Host.Cli
                 {
                     double time = solver.SimulatedTime;
                     FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), settings, solver.Container);
+                    result.MaxListOverflowShare = Math.Max(result.MaxListOverflowShare, (double)solver.NeighbourListOverflows() / solver.ParticleCount);
                     result.History.Add(new Sample { Step = s, Time = time, Diagnostics = d });
                     if (showProgress)
                         progress.Report(Math.Min(s, planned), $"t = {time:0.000} s, {Median(result.StepMilliseconds):0.00} ms/step");
