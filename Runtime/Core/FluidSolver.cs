@@ -177,7 +177,8 @@ namespace Rill.Sph.Core
             for (int s = 0; s < substeps; s++)
             {
                 spatialSort.Build();
-                neighbourList.Build(spatialSort.CellStarts);
+                if (!method.ListsNeighbours)
+                    neighbourList.Build(spatialSort.CellStarts);
                 method.Substep(settings);
                 if (!clocked)
                     fixedStepTime += settings.TimeStep;

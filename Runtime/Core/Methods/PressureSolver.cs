@@ -16,6 +16,12 @@ namespace Rill.Sph.Core
         /// <summary>Whether the substep's dt comes from the clock on the GPU (else it is TimeStep, kept on the CPU).</summary>
         public abstract bool UsesClock(FluidSettings settings);
 
+        /// <summary>
+        /// Whether the method's first pass lists the neighbours itself (Shaders/Common/NeighbourList.hlsl,
+        /// LIST_NEIGHBOURS) because it visits every candidate anyway; otherwise FluidSolver lists them after the sort.
+        /// </summary>
+        public virtual bool ListsNeighbours => false;
+
         /// <summary>(Re)binds every buffer the method's kernels declare; called again when the grid is rebuilt.</summary>
         public abstract void Bind();
 

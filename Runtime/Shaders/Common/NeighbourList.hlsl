@@ -29,7 +29,7 @@
 #define LIST_STATE_WORD 13
 #define LIST_OVERFLOW 1u
 
-// Neighbours/NeighbourList.compute, which writes the list, defines NEIGHBOUR_LIST_WRITABLE.
+// A pass that writes the list (LIST_NEIGHBOURS below) defines NEIGHBOUR_LIST_WRITABLE.
 #ifdef NEIGHBOUR_LIST_WRITABLE
 RWStructuredBuffer<uint> NeighbourList;
 #else
@@ -38,6 +38,9 @@ StructuredBuffer<uint> NeighbourList;
 // LIST_WORDS when the list is on, 0 when it is off and every pass walks the rows; set by
 // Rill.Sph.Core.NeighbourList.
 uint NeighbourListWords;
+
+#define LIST_MASK_BITS 32
+#define LIST_MAX_OFFSET 32767
 
 uint ListWord(uint w, uint i)
 {
@@ -97,5 +100,54 @@ int ListedOffset(uint starts)
         }                                                                                      \
     }                                                                                          \
 }
+
+#ifdef NEIGHBOUR_LIST_WRITABLE
+
+void WriteListWord(uint w, uint i, uint value)
+{
+    if (NeighbourListWords > 0)
+        NeighbourList[w * ParticleCount + i] = value;
+}
+
+// Walks the rows for slot i and lists its neighbours, running CANDIDATE (one statement) for every
+// candidate j on the way, with float3 d = x_i - x_j in scope: i itself and candidates further than h
+// included, so CANDIDATE must add nothing for them by itself. A pass that sums over every candidate
+// anyway (a density) lists the neighbours at the cost of a few bit operations per candidate. Nothing
+// branches on a candidate: a branch would make the lanes of a batch wait for each other's stores.
+#define LIST_NEIGHBOURS(i, xi, j, d, CANDIDATE)                                                 \
+{                                                                                              \
+    int3 cell_ = CellOf(xi);                                                                   \
+    bool fits_ = true;                                                                         \
+    uint rowIndex_ = 0;                                                                        \
+    uint lowStart_ = 0;                                                                        \
+    for (int dz_ = -1; dz_ <= 1; dz_++)                                                        \
+    for (int dy_ = -1; dy_ <= 1; dy_++)                                                        \
+    {                                                                                          \
+        uint2 row_ = NeighbourRow(xi, cell_, dy_, dz_);                                        \
+        uint mask_ = 0;                                                                        \
+        bool beyond_ = false;                                                                  \
+        for (uint j = row_.x; j < row_.y; j++)                                                 \
+        {                                                                                      \
+            float3 d = xi - SortedPositions[j].xyz;                                            \
+            CANDIDATE;                                                                         \
+            bool near_ = j != i && dot(d, d) < SmoothingRadius2;                               \
+            uint k_ = j - row_.x;                                                              \
+            beyond_ = beyond_ || (near_ && k_ >= LIST_MASK_BITS);                              \
+            mask_ |= (near_ && k_ < LIST_MASK_BITS ? 1u : 0u) << (k_ & (LIST_MASK_BITS - 1));  \
+        }                                                                                      \
+        int offset_ = (int)row_.x - (int)i;                                                    \
+        fits_ = fits_ && !beyond_ && (mask_ == 0 || abs(offset_) <= LIST_MAX_OFFSET);          \
+        uint start_ = mask_ != 0 ? (uint)offset_ & 0xFFFFu : 0u;                               \
+        WriteListWord(LIST_MASK_WORD + rowIndex_, i, mask_);                                   \
+        if ((rowIndex_ & 1) == 0)                                                              \
+            lowStart_ = start_;                                                                \
+        else                                                                                   \
+            WriteListWord(LIST_START_WORD + rowIndex_ / 2, i, lowStart_ | (start_ << 16));     \
+        rowIndex_++;                                                                           \
+    }                                                                                          \
+    WriteListWord(LIST_STATE_WORD, i, lowStart_ | ((fits_ ? 0u : LIST_OVERFLOW) << 16));       \
+}
+
+#endif
 
 #endif

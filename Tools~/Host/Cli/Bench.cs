@@ -50,7 +50,7 @@ namespace Rill.Sph.Host.Cli
             Directory.CreateDirectory(outDir);
             using var device = new VulkanComputeDevice();
             stdout.WriteLine($"device: {device.Name} ({device.DeviceType}); dam-break sample, {method}, {steps} steps after {WarmUpSteps} warm-up steps");
-            stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
+            stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"cpu ms",8} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
 
             var rows = new List<Dictionary<string, object>>();
             foreach (NeighbourSort sort in sorts)
@@ -71,7 +71,7 @@ namespace Rill.Sph.Host.Cli
                     rows.Add(row);
                     var kernels = (Dictionary<string, double>)row["kernelMsPerStep"];
                     string slowest = string.Join(", ", kernels.OrderByDescending(k => k.Value).Take(3).Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.00}"));
-                    stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} " +
+                    stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} {row["cpuMsPerStep"],8:0.0} " +
                                      $"{row["meanNeighbours"],7:0.0} {row["meanCandidates"],8:0.0} {row["bytesPerParticle"],7:0.0} {(long)row["cellTableBytes"] / 1024.0,8:0.0}  {slowest}");
                     var perPair = (Dictionary<string, double>)row["nsPerPairPerPass"];
                     if (perPair.Count > 0)
@@ -146,6 +146,9 @@ namespace Rill.Sph.Host.Cli
             device.ResetTimings();
             var times = new List<double>();
             var clock = new Stopwatch();
+            // On a shared machine the wall time of a step grows with the other jobs; the CPU time the process
+            // (the driver's threads included, for lavapipe) spends on it grows much less.
+            TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
             for (long s = 0; s < steps; s++)
             {
                 clock.Restart();
@@ -153,6 +156,7 @@ namespace Rill.Sph.Host.Cli
                 device.Flush();
                 times.Add(clock.Elapsed.TotalMilliseconds);
             }
+            double cpuMsPerStep = (Process.GetCurrentProcess().TotalProcessorTime - cpuBefore).TotalMilliseconds / steps;
             var kernels = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / steps);
             var dispatches = device.Timings.ToDictionary(t => t.Key, t => t.Value.Dispatches);
             var (particleBytes, cellBytes) = solver.MemoryBytes;
@@ -169,6 +173,7 @@ namespace Rill.Sph.Host.Cli
                 ["particleSpacing"] = scene.Settings.ParticleSpacing,
                 ["smoothingRadius"] = scene.Settings.SmoothingRadius,
                 ["msPerStep"] = Simulation.Median(times),
+                ["cpuMsPerStep"] = cpuMsPerStep,
                 ["p10"] = Simulation.Percentile(times, 0.1),
                 ["p90"] = Simulation.Percentile(times, 0.9),
                 ["kernelMsPerStep"] = kernels,

@@ -139,7 +139,7 @@ namespace Rill.Sph.Host.Cli
             if (image) SideView.Save(Path.Combine(outDir, "side.png"), run.FinalState, scene.Scene.Container);
 
             FluidDiagnostics d = run.Final;
-            stdout.WriteLine($"simulated {run.SimulatedSeconds:0.###} s in {run.WallSeconds:0.#} s wall: " +
+            stdout.WriteLine($"simulated {run.SimulatedSeconds:0.###} s in {run.WallSeconds:0.#} s wall ({run.CpuSeconds:0.#} s CPU): " +
                              $"{Simulation.Median(run.StepMilliseconds):0.00} ms/step median " +
                              $"(p10 {Simulation.Percentile(run.StepMilliseconds, 0.1):0.00}, p90 {Simulation.Percentile(run.StepMilliseconds, 0.9):0.00})");
             stdout.WriteLine($"density error mean {100 * d.MeanDensityError:0.##}% max {100 * d.MaxDensityError:0.##}%, " +

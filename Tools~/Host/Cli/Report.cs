@@ -25,6 +25,7 @@ namespace Rill.Sph.Host.Cli
                     ? new Dictionary<string, double> { ["shortest"] = run.AdaptiveStepRange.shortest, ["longest"] = run.AdaptiveStepRange.longest }
                     : null,
                 ["wallSeconds"] = run.WallSeconds,
+                ["cpuSeconds"] = run.CpuSeconds,
                 ["iterations"] = s.Method == PressureMethod.Dfsph
                     ? new Dictionary<string, double> { ["densityPerStep"] = run.Iterations.density, ["divergencePerStep"] = run.Iterations.divergence, ["solvesAtMaxIterations"] = run.Iterations.atLimit }
                     : null,

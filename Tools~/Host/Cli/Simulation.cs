@@ -22,6 +22,8 @@ namespace Rill.Sph.Host.Cli
         public long Steps;
         public double SimulatedSeconds;
         public double WallSeconds;
+        /// <summary>CPU seconds the process spent over the steps (the driver's threads included, for lavapipe): steadier than wall time on a shared machine.</summary>
+        public double CpuSeconds;
         public (double shortest, double longest) AdaptiveStepRange;
         /// <summary>Dfsph: mean iterations per substep of each solve, and the solves that stopped at MaxIterations.</summary>
         public (double density, double divergence, long atLimit) Iterations;
@@ -55,6 +57,7 @@ namespace Rill.Sph.Host.Cli
             device.Flush();
             device.ResetTimings();
             var wall = Stopwatch.StartNew();
+            TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
             var clock = new Stopwatch();
             for (long s = 1; byTime || s <= planned; s++)
             {
@@ -82,6 +85,7 @@ namespace Rill.Sph.Host.Cli
                 if (done) break;
             }
             result.WallSeconds = wall.Elapsed.TotalSeconds;
+            result.CpuSeconds = (Process.GetCurrentProcess().TotalProcessorTime - cpuBefore).TotalSeconds;
             result.Steps = solver.StepCount;
             result.SimulatedSeconds = solver.SimulatedTime;
             result.AdaptiveStepRange = solver.AdaptiveStepRange;

@@ -20,6 +20,9 @@ namespace Rill.Sph.Core
 
         public override bool UsesClock(FluidSettings settings) => settings.AdaptiveTimeStep;
 
+        /// <summary>The density pass sums over every candidate of the cell search, so it lists the neighbours for the force pass.</summary>
+        public override bool ListsNeighbours => true;
+
         public override void Bind()
         {
             ParticleBuffers p = Context.Particles;
