@@ -10,7 +10,7 @@ using Rill.Sph.Host.Vulkan;
 namespace Rill.Sph.Host.Cli
 {
     /// <summary>
-    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]`: ms per step and per kernel of the dam-break sample at
+    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]`: ms per step and per kernel of the dam-break sample at
     /// several particle counts, on the current device. The block is refilled at the spacing that gives the
     /// count; h = ratio x spacing (two ratios for Muller2003, 2 for the cubic spline of Wcsph and Dfsph, whose
     /// settings are FluidSettings.Water's). Dfsph rows add the iterations per step.
@@ -28,6 +28,7 @@ namespace Rill.Sph.Host.Cli
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
             string methodText = options.String("--method") ?? "muller2003";
             string sortText = options.String("--sort") ?? "both";
+            string listText = options.String("--neighbour-list") ?? "on";
             options.ThrowIfUnused();
             PressureMethod method = methodText switch
             {
@@ -42,6 +43,12 @@ namespace Rill.Sph.Host.Cli
                 "counting" => new[] { NeighbourSort.Counting },
                 "bitonic" => new[] { NeighbourSort.Bitonic },
                 _ => throw new UsageException($"--sort {sortText}: must be counting, bitonic or both"),
+            };
+            bool listNeighbours = listText switch
+            {
+                "on" => true,
+                "off" => false,
+                _ => throw new UsageException($"--neighbour-list {listText}: must be on or off"),
             };
             double[] ratios = method == PressureMethod.Muller2003 ? Ratios : new[] { 2.0 };
             int[] sizes = ParseSizes(sizesText);
@@ -64,7 +71,7 @@ namespace Rill.Sph.Host.Cli
                         scene.Settings.Method = method;
                     }
                     scene.Settings.Sort = sort;
-                    var row = Measure(device, scene, steps);
+                    var row = Measure(device, scene, steps, listNeighbours);
                     row["ratio"] = ratio;
                     row["sort"] = sort.ToString().ToLowerInvariant();
                     row["method"] = method.ToString().ToLowerInvariant();
@@ -138,9 +145,9 @@ namespace Rill.Sph.Host.Cli
             return pass;
         }
 
-        static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps)
+        static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps, bool listNeighbours)
         {
-            using var solver = new FluidSolver(device, scene);
+            using var solver = new FluidSolver(device, scene) { ListNeighbours = listNeighbours };
             solver.Step(WarmUpSteps);
             device.Flush();
             device.ResetTimings();

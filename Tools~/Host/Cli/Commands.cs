@@ -17,7 +17,7 @@ namespace Rill.Sph.Host.Cli
         public const string Usage =
             "usage: rill demo [--full] [--out DIR] [--seconds S]\n" +
             "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]]\n" +
-            "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]\n" +
+            "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]\n" +
             "       rill bench --render [--out DIR] [--frames N] [--sizes N,N,...] [--resolution WxH]\n" +
             "       rill validate [--out DIR] [--small] [--sweep]\n";
 
