@@ -36,6 +36,7 @@ namespace Rill.Sph.Core
 
         /// <summary>This substep's neighbours of every sorted slot, listed after the sort.</summary>
         public NeighbourList Neighbours { get; internal set; }
+
         public StepClock Clock { get; internal set; }
         public Integrator Integrator { get; internal set; }
 
