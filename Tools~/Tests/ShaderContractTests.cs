@@ -79,6 +79,7 @@ namespace Rill.Sph.Tests.Host
             shader.SetBuffer(kernel, "SortedPositions", float3s);
             shader.SetBuffer(kernel, "CellStarts", scalars);
             shader.SetBuffer(kernel, "NeighbourList", scalars);
+            shader.SetInt("NeighbourListWords", 0);
             shader.SetBuffer(kernel, "Densities", scalars);
             var error = Assert.Throws<InvalidOperationException>(() => shader.Dispatch(kernel, 1, 1, 1));
             Assert.That(error.Message, Does.Contain("SortedPositions has stride 12").And.Contain("16 bytes"));
