@@ -30,6 +30,8 @@ namespace Rill.Sph.Core
         PressureSolver method;
         double fixedStepTime;
         SpatialSort spatialSort;
+        NeighbourList neighbourList;
+        bool listNeighbours = true;
         FluidSettings settings;
         int colliderCount;
         Vector4[] colliderRecords = new Vector4[0];
@@ -98,6 +100,7 @@ namespace Rill.Sph.Core
                     drains = new DrainVolumes(context, scene.Drains);
 
                 WriteConstants();
+                CreateNeighbourList();
                 CreateMethod();
                 CreateSpatialSort();
             }
@@ -216,7 +219,7 @@ namespace Rill.Sph.Core
         {
             get
             {
-                long total = spatialSort.Bytes;
+                long total = spatialSort.Bytes + neighbourList.Bytes;
                 foreach (IComputeBuffer b in owned)
                     total += (long)b.Count * b.Stride;
                 return (total - spatialSort.CellTableBytes, spatialSort.CellTableBytes);
@@ -241,6 +244,7 @@ namespace Rill.Sph.Core
                 throw new FluidSettingsException(new[] { FluidCollider.ReportsForceProblem("colliders", newSettings.Method) });
 
             bool regrid = newSettings.SmoothingRadius != settings.SmoothingRadius || newSettings.Sort != settings.Sort;
+            bool relist = (listNeighbours && NeighbourList.Fits(newSettings)) != neighbourList.Words > 0;
             bool newMethod = newSettings.Method != settings.Method;
             settings = newSettings.Clone();
             grid = new CellGrid(Container, settings.SmoothingRadius);
@@ -256,8 +260,15 @@ namespace Rill.Sph.Core
             }
             if (regrid)
                 spatialSort.Dispose();
+            if (relist)
+            {
+                neighbourList.Dispose();
+                CreateNeighbourList();
+            }
             if (regrid || newMethod)
                 CreateSpatialSort();
+            else if (relist)
+                Bind();
         }
 
         public void Step(int substeps = 1)
@@ -281,7 +292,11 @@ namespace Rill.Sph.Core
                 if (drains != null)
                     Drain();
                 if (particles.Count > 0)
+                {
+                    if (!method.ListsNeighbours)
+                        neighbourList.Build(spatialSort.CellStarts);
                     method.Substep(settings);
+                }
                 if (!clocked || particles.Count == 0)
                     fixedStepTime += settings.TimeStep;
             }
@@ -371,7 +386,42 @@ namespace Rill.Sph.Core
         /// A diagnostic: it changes no particle state, except that a drain removes the particles inside it
         /// as the next substep would.
         /// </summary>
-        public NeighbourCount[] CountNeighbours()
+        public NeighbourCount[] CountNeighbours() => Count("CountNeighbours");
+
+        /// <summary>
+        /// Sorts the current positions, lists their neighbours, and counts, per particle id, the neighbours a
+        /// pass reads: from the list, or from the rows where a particle overflowed it (Candidates = WithinRadius).
+        /// A diagnostic: it changes no particle state.
+        /// </summary>
+        public NeighbourCount[] CountListedNeighbours() => Count("CountListedNeighbours");
+
+        /// <summary>Words per particle of the neighbour list; 0 when it is off.</summary>
+        public int NeighbourListWords => neighbourList.Words;
+
+        /// <summary>
+        /// Whether the passes read a neighbour list built once per substep (on by default wherever the settings
+        /// let it fit, NeighbourList.Fits) or search the cells each time. Either way they add the same terms in
+        /// the same order, so the results are the same bit for bit; off saves NeighbourList.ListWords * 4 bytes per
+        /// particle and costs time.
+        /// </summary>
+        public bool ListNeighbours
+        {
+            get => listNeighbours;
+            set
+            {
+                ThrowIfDisposed();
+                if (value == listNeighbours) return;
+                listNeighbours = value;
+                neighbourList.Dispose();
+                CreateNeighbourList();
+                Bind();
+            }
+        }
+
+        /// <summary>Particles whose neighbours did not fit in the list the last substep (or count) built; the passes search the rows for them.</summary>
+        public int NeighbourListOverflows() => neighbourList.CountOverflows();
+
+        NeighbourCount[] Count(string kernelName)
         {
             ThrowIfDisposed();
             if (neighbourStats == null)
@@ -379,17 +429,19 @@ namespace Rill.Sph.Core
                 neighbourStats = device.LoadShader("NeighbourStats");
                 neighbourCounts = Create(ComputeBufferKind.Structured, Capacity, 16);
             }
-            int kernel = neighbourStats.FindKernel("CountNeighbours");
+            int kernel = neighbourStats.FindKernel(kernelName);
             neighbourStats.SetConstantBuffer("FluidConstants", particles.Constants);
             neighbourStats.SetBuffer(kernel, "CellStarts", CellStarts);
             neighbourStats.SetBuffer(kernel, "SortedPositions", particles.SortedPositions);
             neighbourStats.SetBuffer(kernel, "SortedIds", particles.SortedIds);
             neighbourStats.SetBuffer(kernel, "NeighbourCounts", neighbourCounts);
+            neighbourList.Bind(neighbourStats, kernel);
 
             spatialSort.Build();
             // The sort has left the drained particles out of the sorted slots the pass reads.
             if (drains != null)
                 Drain();
+            neighbourList.Build(spatialSort.CellStarts);
             neighbourStats.Dispatch(kernel, SubstepContext.GroupsFor(ParticleCount, neighbourStats, kernel), 1, 1);
 
             var slots = new NeighbourCount[ParticleCount];
@@ -408,6 +460,7 @@ namespace Rill.Sph.Core
             if (disposed) return;
             disposed = true;
             spatialSort?.Dispose();
+            neighbourList?.Dispose();
             method?.Dispose();
             context?.Clock?.Dispose();
             context?.ColliderImpulses?.Dispose();
@@ -523,6 +576,12 @@ namespace Rill.Sph.Core
             if (context.Clock != null || !method.UsesClock(settings)) return false;
             context.Clock = new StepClock(device, particles, context.Densities, context.Forces, settings.TimeStep);
             return true;
+        }
+
+        void CreateNeighbourList()
+        {
+            neighbourList = new NeighbourList(device, particles, listNeighbours && NeighbourList.Fits(settings));
+            context.Neighbours = neighbourList;
         }
 
         void CreateSpatialSort()

@@ -51,6 +51,9 @@ namespace Rill.Sph.Core
         /// <summary>True when a collider has a velocity: the integrator then carries the colliders along each substep.</summary>
         public bool CollidersMove { get; internal set; }
 
+        /// <summary>This substep's neighbours of every sorted slot, listed after the sort.</summary>
+        public NeighbourList Neighbours { get; internal set; }
+
         public StepClock Clock { get; internal set; }
         public Integrator Integrator { get; internal set; }
 
@@ -71,11 +74,12 @@ namespace Rill.Sph.Core
             return Math.Max(1, (threads + size - 1) / size);
         }
 
-        /// <summary>Binds what every neighbour pass reads: the constants, the cell table and the sorted positions.</summary>
+        /// <summary>Binds what every neighbour pass reads: the cell table, the neighbour list and the sorted positions.</summary>
         public void BindNeighbourPass(IComputeShader shader, int kernel)
         {
             shader.SetBuffer(kernel, "CellStarts", CellStarts);
             shader.SetBuffer(kernel, "SortedPositions", Particles.SortedPositions);
+            Neighbours.Bind(shader, kernel);
         }
 
         /// <summary>Binds what a kernel with Boundaries/Colliders.hlsl reads besides the constants.</summary>

@@ -10,7 +10,7 @@ using Rill.Sph.Host.Vulkan;
 namespace Rill.Sph.Host.Cli
 {
     /// <summary>
-    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]`: ms per step and per kernel of the dam-break sample at
+    /// `rill bench [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]`: ms per step and per kernel of the dam-break sample at
     /// several particle counts, on the current device. The block is refilled at the spacing that gives the
     /// count; h = ratio x spacing (two ratios for Muller2003, 2 for the cubic spline of Wcsph and Dfsph, whose
     /// settings are FluidSettings.Water's). Dfsph rows add the iterations per step.
@@ -28,6 +28,7 @@ namespace Rill.Sph.Host.Cli
             string sizesText = options.String("--sizes") ?? "16384,32768,65536";
             string methodText = options.String("--method") ?? "muller2003";
             string sortText = options.String("--sort") ?? "both";
+            string listText = options.String("--neighbour-list") ?? "on";
             options.ThrowIfUnused();
             PressureMethod method = methodText switch
             {
@@ -43,6 +44,12 @@ namespace Rill.Sph.Host.Cli
                 "bitonic" => new[] { NeighbourSort.Bitonic },
                 _ => throw new UsageException($"--sort {sortText}: must be counting, bitonic or both"),
             };
+            bool listNeighbours = listText switch
+            {
+                "on" => true,
+                "off" => false,
+                _ => throw new UsageException($"--neighbour-list {listText}: must be on or off"),
+            };
             double[] ratios = method == PressureMethod.Muller2003 ? Ratios : new[] { 2.0 };
             int[] sizes = ParseSizes(sizesText);
 
@@ -50,7 +57,7 @@ namespace Rill.Sph.Host.Cli
             Directory.CreateDirectory(outDir);
             using var device = new VulkanComputeDevice();
             stdout.WriteLine($"device: {device.Name} ({device.DeviceType}); dam-break sample, {method}, {steps} steps after {WarmUpSteps} warm-up steps");
-            stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
+            stdout.WriteLine($"{"sort",8} {"h/s",5} {"particles",9} {"ms/step",8} {"p10",7} {"p90",7} {"cpu ms",8} {"nbrs<h",7} {"visited",8} {"B/part",7} {"cells KB",8}  slowest kernels (ms/step)");
 
             var rows = new List<Dictionary<string, object>>();
             foreach (NeighbourSort sort in sorts)
@@ -64,18 +71,20 @@ namespace Rill.Sph.Host.Cli
                         scene.Settings.Method = method;
                     }
                     scene.Settings.Sort = sort;
-                    var row = Measure(device, scene, steps);
+                    var row = Measure(device, scene, steps, listNeighbours);
                     row["ratio"] = ratio;
                     row["sort"] = sort.ToString().ToLowerInvariant();
                     row["method"] = method.ToString().ToLowerInvariant();
                     rows.Add(row);
                     var kernels = (Dictionary<string, double>)row["kernelMsPerStep"];
                     string slowest = string.Join(", ", kernels.OrderByDescending(k => k.Value).Take(3).Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.00}"));
-                    stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} " +
+                    stdout.WriteLine($"{row["sort"],8} {ratio,5:0.00} {row["particles"],9} {row["msPerStep"],8:0.00} {row["p10"],7:0.00} {row["p90"],7:0.00} {row["cpuMsPerStep"],8:0.0} " +
                                      $"{row["meanNeighbours"],7:0.0} {row["meanCandidates"],8:0.0} {row["bytesPerParticle"],7:0.0} {(long)row["cellTableBytes"] / 1024.0,8:0.0}  {slowest}");
                     var perPair = (Dictionary<string, double>)row["nsPerPairPerPass"];
                     if (perPair.Count > 0)
                         stdout.WriteLine($"{"",42}ns per neighbour pair per pass: {string.Join(", ", perPair.Select(k => $"{k.Key.Split('.')[1]} {k.Value:0.0}"))}");
+                    stdout.WriteLine($"{"",42}neighbour list: " + ((int)row["neighbourListWords"] == 0 ? "off (every pass searches the cells)"
+                        : $"{4 * (int)row["neighbourListWords"]} B per particle, {100 * (double)row["neighbourListOverflowShare"]:0.00}% of particles overflowed it at the last step"));
                 }
 
             string path = Path.Combine(outDir, "bench.json");
@@ -136,14 +145,17 @@ namespace Rill.Sph.Host.Cli
             return pass;
         }
 
-        static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps)
+        static Dictionary<string, object> Measure(VulkanComputeDevice device, FluidScene scene, long steps, bool listNeighbours)
         {
-            using var solver = new FluidSolver(device, scene);
+            using var solver = new FluidSolver(device, scene) { ListNeighbours = listNeighbours };
             solver.Step(WarmUpSteps);
             device.Flush();
             device.ResetTimings();
             var times = new List<double>();
             var clock = new Stopwatch();
+            // On a shared machine the wall time of a step grows with the other jobs; the CPU time the process
+            // (the driver's threads included, for lavapipe) spends on it grows much less.
+            TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
             for (long s = 0; s < steps; s++)
             {
                 clock.Restart();
@@ -151,9 +163,11 @@ namespace Rill.Sph.Host.Cli
                 device.Flush();
                 times.Add(clock.Elapsed.TotalMilliseconds);
             }
+            double cpuMsPerStep = (Process.GetCurrentProcess().TotalProcessorTime - cpuBefore).TotalMilliseconds / steps;
             var kernels = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / steps);
             var dispatches = device.Timings.ToDictionary(t => t.Key, t => t.Value.Dispatches);
             var (particleBytes, cellBytes) = solver.MemoryBytes;
+            double overflowShare = (double)solver.NeighbourListOverflows() / solver.ParticleCount;
             NeighbourCount[] counts = solver.CountNeighbours();
             double pairs = counts.Sum(c => (double)c.WithinRadius);
             // Per dispatch, so that an iterative method's passes count one by one; the pairs are ordered
@@ -166,6 +180,7 @@ namespace Rill.Sph.Host.Cli
                 ["particleSpacing"] = scene.Settings.ParticleSpacing,
                 ["smoothingRadius"] = scene.Settings.SmoothingRadius,
                 ["msPerStep"] = Simulation.Median(times),
+                ["cpuMsPerStep"] = cpuMsPerStep,
                 ["p10"] = Simulation.Percentile(times, 0.1),
                 ["p90"] = Simulation.Percentile(times, 0.9),
                 ["kernelMsPerStep"] = kernels,
@@ -173,6 +188,8 @@ namespace Rill.Sph.Host.Cli
                 ["meanNeighbours"] = counts.Average(c => (double)c.WithinRadius),
                 ["meanCandidates"] = counts.Average(c => (double)c.Candidates),
                 ["bytesPerParticle"] = (double)particleBytes / solver.ParticleCount,
+                ["neighbourListWords"] = solver.NeighbourListWords,
+                ["neighbourListOverflowShare"] = overflowShare,
                 ["cellTableBytes"] = cellBytes,
                 ["cells"] = solver.Grid.CellCount,
                 ["dfsphIterations"] = solver.Method == PressureMethod.Dfsph

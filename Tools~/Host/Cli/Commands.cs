@@ -17,7 +17,7 @@ namespace Rill.Sph.Host.Cli
         public const string Usage =
             "usage: rill demo [--full] [--out DIR] [--seconds S]\n" +
             "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]]\n" +
-            "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both]\n" +
+            "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]\n" +
             "       rill bench --render [--out DIR] [--frames N] [--sizes N,N,...] [--resolution WxH]\n" +
             "       rill validate [--out DIR] [--small] [--sweep]\n";
 
@@ -139,7 +139,7 @@ namespace Rill.Sph.Host.Cli
             if (image) SideView.Save(Path.Combine(outDir, "side.png"), run.FinalState, scene.Scene.Container);
 
             FluidDiagnostics d = run.Final;
-            stdout.WriteLine($"simulated {run.SimulatedSeconds:0.###} s in {run.WallSeconds:0.#} s wall: " +
+            stdout.WriteLine($"simulated {run.SimulatedSeconds:0.###} s in {run.WallSeconds:0.#} s wall ({run.CpuSeconds:0.#} s CPU): " +
                              $"{Simulation.Median(run.StepMilliseconds):0.00} ms/step median " +
                              $"(p10 {Simulation.Percentile(run.StepMilliseconds, 0.1):0.00}, p90 {Simulation.Percentile(run.StepMilliseconds, 0.9):0.00})");
             stdout.WriteLine($"density error mean {100 * d.MeanDensityError:0.##}% max {100 * d.MaxDensityError:0.##}%, " +
@@ -155,6 +155,7 @@ namespace Rill.Sph.Host.Cli
                 stdout.WriteLine($"Dfsph iterations per step: {run.Iterations.density:0.##} density, {run.Iterations.divergence:0.##} divergence" +
                                  (run.Iterations.atLimit > 0 ? $", {run.Iterations.atLimit} solves stopped at MaxIterations" : ""));
             stdout.WriteLine($"NaN particles: {d.NanCount}, outside the container: {d.OutsideCount}");
+            stdout.WriteLine($"neighbour list: at most {100 * run.MaxListOverflowShare:0.##}% of particles overflowed it (their passes searched the cells)");
             foreach (var k in run.KernelMillisecondsPerStep.OrderByDescending(k => k.Value))
                 stdout.WriteLine($"  {k.Key,-34} {k.Value,8:0.000} ms/step");
             stdout.WriteLine($"wrote {reportPath}" + (dump ? ", particles.csv" : "") + (image ? ", side.png" : "") + (movie ? ", movie.webp, still.png" : ""));

@@ -43,9 +43,11 @@ namespace Rill.Sph.Host.Cli
                     ? new Dictionary<string, double> { ["shortest"] = run.AdaptiveStepRange.shortest, ["longest"] = run.AdaptiveStepRange.longest }
                     : null,
                 ["wallSeconds"] = run.WallSeconds,
+                ["cpuSeconds"] = run.CpuSeconds,
                 ["iterations"] = s.Method == PressureMethod.Dfsph
                     ? new Dictionary<string, double> { ["densityPerStep"] = run.Iterations.density, ["divergencePerStep"] = run.Iterations.divergence, ["solvesAtMaxIterations"] = run.Iterations.atLimit }
                     : null,
+                ["maxNeighbourListOverflowShare"] = run.MaxListOverflowShare,
                 ["msPerStep"] = new Dictionary<string, double>
                 {
                     ["median"] = Simulation.Percentile(run.StepMilliseconds, 0.5),

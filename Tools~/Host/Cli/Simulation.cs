@@ -25,9 +25,13 @@ namespace Rill.Sph.Host.Cli
         public long Steps;
         public double SimulatedSeconds;
         public double WallSeconds;
+        /// <summary>CPU seconds the process spent over the steps (the driver's threads included, for lavapipe): steadier than wall time on a shared machine.</summary>
+        public double CpuSeconds;
         public (double shortest, double longest) AdaptiveStepRange;
         /// <summary>Dfsph: mean iterations per substep of each solve, and the solves that stopped at MaxIterations.</summary>
         public (double density, double divergence, long atLimit) Iterations;
+        /// <summary>The largest share of particles whose neighbours overflowed the neighbour list, over the samples.</summary>
+        public double MaxListOverflowShare;
         public readonly List<double> StepMilliseconds = new List<double>();
         public Dictionary<string, double> KernelMillisecondsPerStep = new Dictionary<string, double>();
         public readonly List<Sample> History = new List<Sample>();
@@ -60,6 +64,7 @@ namespace Rill.Sph.Host.Cli
             device.Flush();
             device.ResetTimings();
             var wall = Stopwatch.StartNew();
+            TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
             var clock = new Stopwatch();
             for (long s = 1; byTime || s <= planned; s++)
             {
@@ -77,6 +82,7 @@ namespace Rill.Sph.Host.Cli
                 {
                     double time = solver.SimulatedTime;
                     FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), settings, solver.Container);
+                    result.MaxListOverflowShare = Math.Max(result.MaxListOverflowShare, (double)solver.NeighbourListOverflows() / solver.ParticleCount);
                     result.History.Add(new Sample { Step = s, Time = time, Diagnostics = d });
                     if (showProgress)
                         progress.Report(Math.Min(s, planned), $"t = {time:0.000} s, {Median(result.StepMilliseconds):0.00} ms/step");
@@ -89,6 +95,7 @@ namespace Rill.Sph.Host.Cli
                 if (done) break;
             }
             result.WallSeconds = wall.Elapsed.TotalSeconds;
+            result.CpuSeconds = (Process.GetCurrentProcess().TotalProcessorTime - cpuBefore).TotalSeconds;
             result.Steps = solver.StepCount;
             result.SimulatedSeconds = solver.SimulatedTime;
             result.AdaptiveStepRange = solver.AdaptiveStepRange;
