@@ -34,7 +34,8 @@ namespace Rill.Sph.Host.Vulkan
         readonly double timestampPeriodNs;
         readonly bool timestampsValid;
         readonly ulong uniformAlignment;
-        readonly List<VulkanComputeShader> shaders = new List<VulkanComputeShader>();
+        /// <summary>The kernels of every .compute file loaded so far, by file name: made once, shared by its shaders.</summary>
+        internal readonly Dictionary<string, object> CompiledShaders = new Dictionary<string, object>();
         readonly List<string> batchKernels = new List<string>();
         readonly Dictionary<string, KernelTiming> timings = new Dictionary<string, KernelTiming>();
         readonly HashSet<VulkanBuffer> liveBuffers = new HashSet<VulkanBuffer>();
@@ -154,9 +155,7 @@ namespace Rill.Sph.Host.Vulkan
         public IComputeShader LoadShader(string name)
         {
             ThrowIfDisposed();
-            var shader = new VulkanComputeShader(this, name);
-            shaders.Add(shader);
-            return shader;
+            return new VulkanComputeShader(this, name);
         }
 
         public IComputeBuffer CreateBuffer(ComputeBufferKind kind, int count, int stride)
@@ -376,7 +375,7 @@ namespace Rill.Sph.Host.Vulkan
             if (recording) Flush();
             disposed = true;
             Vk.DeviceWaitIdle(Device);
-            foreach (VulkanComputeShader s in shaders) s.Destroy();
+            foreach (object compiled in CompiledShaders.Values) VulkanComputeShader.DestroyKernels(this, compiled);
             foreach (VulkanBuffer b in liveBuffers.ToArray()) b.Dispose();
             LooseConstants.Dispose();
             Vk.DestroyQueryPool(Device, queryPool, null);

@@ -11,13 +11,17 @@ namespace Rill.Sph.Host.Vulkan
     /// One .compute file: a pipeline per kernel, structured buffers bound per kernel and cbuffers per
     /// shader, by the names SPIR-V reflection reports, as Unity binds them. Loose uniforms (the
     /// $Global block) are copied at each Dispatch, so every dispatch sees the values set before it.
+    /// The pipelines of a file are made once per device and shared by every shader loaded from it
+    /// (each keeps its own bindings, as each Unity simulator binds its own copy of the kernels): the
+    /// driver, and the validation layer when it instruments them, then compile each kernel once.
     /// </summary>
     public sealed unsafe class VulkanComputeShader : IComputeShader
     {
         const string LooseBlock = "$Global";
 
         readonly VulkanComputeDevice device;
-        readonly List<Kernel> kernels = new List<Kernel>();
+        readonly List<Kernel> kernels;
+        readonly List<Dictionary<string, VulkanBuffer>> buffers;
         readonly Dictionary<string, VulkanBuffer> constantBuffers = new Dictionary<string, VulkanBuffer>();
         readonly Dictionary<string, int> looseValues = new Dictionary<string, int>();
 
@@ -31,17 +35,34 @@ namespace Rill.Sph.Host.Vulkan
             public DescriptorSetLayout SetLayout;
             public PipelineLayout Layout;
             public Pipeline Pipeline;
-            public readonly Dictionary<string, VulkanBuffer> Buffers = new Dictionary<string, VulkanBuffer>();
         }
 
         internal VulkanComputeShader(VulkanComputeDevice device, string name)
         {
             this.device = device;
             Name = name;
-            foreach (KernelDeclaration declaration in device.Compiler.Kernels(name))
-                kernels.Add(CreateKernel(declaration, device.Compiler.Compile(name, declaration)));
-            if (kernels.Count == 0)
-                throw new InvalidOperationException($"{name}.compute declares no '#pragma kernel'");
+            if (device.CompiledShaders.TryGetValue(name, out object compiled))
+            {
+                kernels = (List<Kernel>)compiled;
+            }
+            else
+            {
+                kernels = new List<Kernel>();
+                try
+                {
+                    foreach (KernelDeclaration declaration in device.Compiler.Kernels(name))
+                        kernels.Add(CreateKernel(declaration, device.Compiler.Compile(name, declaration)));
+                    if (kernels.Count == 0)
+                        throw new InvalidOperationException($"{name}.compute declares no '#pragma kernel'");
+                }
+                catch
+                {
+                    DestroyKernels(device, kernels);
+                    throw;
+                }
+                device.CompiledShaders[name] = kernels;
+            }
+            buffers = kernels.Select(_ => new Dictionary<string, VulkanBuffer>()).ToList();
         }
 
         /// <summary>What SPIR-V reflection reports for a kernel.</summary>
@@ -57,7 +78,11 @@ namespace Rill.Sph.Host.Vulkan
 
         public int GetThreadGroupSizeX(int kernel) => Get(kernel).Reflection.LocalSize.x;
 
-        public void SetBuffer(int kernel, string name, IComputeBuffer buffer) => Get(kernel).Buffers[name] = (VulkanBuffer)buffer;
+        public void SetBuffer(int kernel, string name, IComputeBuffer buffer)
+        {
+            Get(kernel);
+            buffers[kernel][name] = (VulkanBuffer)buffer;
+        }
 
         public void SetConstantBuffer(string name, IComputeBuffer buffer) => constantBuffers[name] = (VulkanBuffer)buffer;
 
@@ -83,7 +108,7 @@ namespace Rill.Sph.Host.Vulkan
                 }
                 else
                 {
-                    VulkanBuffer buffer = Resolve(k, binding);
+                    VulkanBuffer buffer = Resolve(k, buffers[kernel], binding);
                     infos[b] = new DescriptorBufferInfo(buffer.Handle, 0, Vk.WholeSize);
                 }
                 writes[b] = new WriteDescriptorSet
@@ -100,7 +125,7 @@ namespace Rill.Sph.Host.Vulkan
             device.RecordDispatch($"{Name}.{k.Name}", k.Pipeline, k.Layout, set, (uint)groupsX, (uint)groupsY, (uint)groupsZ);
         }
 
-        VulkanBuffer Resolve(Kernel k, SpirvBinding binding)
+        VulkanBuffer Resolve(Kernel k, Dictionary<string, VulkanBuffer> bound, SpirvBinding binding)
         {
             if (binding.IsConstantBuffer)
             {
@@ -108,7 +133,7 @@ namespace Rill.Sph.Host.Vulkan
                     throw new InvalidOperationException($"{Name}.{k.Name}: cbuffer {binding.Name} is not set (SetConstantBuffer)");
                 return cbuffer;
             }
-            if (!k.Buffers.TryGetValue(binding.Name, out VulkanBuffer buffer))
+            if (!bound.TryGetValue(binding.Name, out VulkanBuffer buffer))
                 throw new InvalidOperationException($"{Name}.{k.Name}: buffer {binding.Name} is not set (SetBuffer); every buffer a kernel uses must be bound");
             if (binding.ArrayStride != 0 && binding.ArrayStride != buffer.Stride)
                 throw new InvalidOperationException($"{Name}.{k.Name}: buffer {binding.Name} has stride {buffer.Stride} but the shader reads elements of {binding.ArrayStride} bytes");
@@ -194,10 +219,11 @@ namespace Rill.Sph.Host.Vulkan
             return kernels[kernel];
         }
 
-        internal void Destroy()
+        /// <summary>Destroys a file's pipelines: the device does, once, when it is disposed (CompiledShaders).</summary>
+        internal static void DestroyKernels(VulkanComputeDevice device, object compiled)
         {
             Vk vk = device.Vk;
-            foreach (Kernel k in kernels)
+            foreach (Kernel k in (List<Kernel>)compiled)
             {
                 vk.DestroyPipeline(device.Device, k.Pipeline, null);
                 vk.DestroyPipelineLayout(device.Device, k.Layout, null);

@@ -41,6 +41,7 @@ namespace UnityEngine
         public static Quaternion identity => throw null;
         public static Quaternion Euler(float x, float y, float z) => throw null;
         public void ToAngleAxis(out float angle, out Vector3 axis) => throw null;
+        public static Quaternion AngleAxis(float angle, Vector3 axis) => throw null;
         public static Quaternion operator *(Quaternion lhs, Quaternion rhs) => throw null;
         public static Quaternion Inverse(Quaternion rotation) => throw null;
         public static Vector3 operator *(Quaternion rotation, Vector3 point) => throw null;
