@@ -168,14 +168,17 @@ BoundarySample SampleBoundaries(float3 x)
 {
     BoundarySum b = EmptyBoundarySum();
     AddContainer(b, x);
-    for (uint k = 0; k < MAX_COLLIDERS; k++)
+    if (ColliderCount > 0)
     {
-        if (k >= ColliderCount) break;
-        Collider c = LoadCollider(k);
-        float3 normal;
-        float d = SignedDistance(c, x, normal);
-        if (d < SmoothingRadius)
-            AddWall(b, d, normal, SurfaceVelocity(c, x - max(d, 0.0) * normal));
+        for (uint k = 0; k < MAX_COLLIDERS; k++)
+        {
+            if (k >= ColliderCount) break;
+            Collider c = LoadCollider(k);
+            float3 normal;
+            float d = SignedDistance(c, x, normal);
+            if (d < SmoothingRadius)
+                AddWall(b, d, normal, SurfaceVelocity(c, x - max(d, 0.0) * normal));
+        }
     }
     return FinishBoundarySum(b);
 }
