@@ -82,29 +82,11 @@ namespace Rill.Sph.Tests.Host
         public void ThePistonsImpulseIsTheMomentumItGivesTheWater()
         {
             // No gravity, a tube along x: the only force along x on the water is the piston's.
-            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.4f, 0.06f, 0.06f)), Settings = FluidSettings.Water() };
-            scene.Settings.ParticleSpacing = 0.01f;
-            scene.Settings.SmoothingRadius = 0.02f;
-            scene.Settings.CourantNumber = 0.1f;
-            scene.Settings.Gravity = Vector3.Zero;
-            scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.06f, 0, 0), new Vector3(0.26f, 0.06f, 0.06f))));
-            scene.Colliders.Add(FluidCollider.Box(new Vector3(0.045f, 0.03f, 0.03f), new Vector3(0.01f, 0.05f, 0.05f)).Moving(new Vector3(0.5f, 0, 0)).Reporting());
-            using var solver = new FluidSolver(Gpu.Device, scene);
-            var impulses = new Vector3[1];
-            var angular = new Vector3[1];
-            double impulse = 0;
-            while (solver.SimulatedTime < 0.1)
-            {
-                solver.Step(5);
-                solver.ReadColliderImpulses(impulses, angular);
-                impulse += impulses[0].X;
-            }
-            ParticleState state = solver.ReadState();
-            double momentum = state.Velocities.Sum(v => (double)v.X) * scene.Settings.ParticleMass;
-            var (penetrations, spray) = solver.ClampCatches;
-            TestContext.Progress.WriteLine($"piston impulse {impulse:E4} N s, water momentum {momentum:E4} kg m/s, {penetrations} + {spray} clamp catches");
-            Assert.That(penetrations + spray, Is.Zero, "no clamp changed the momentum");
-            Assert.That(momentum, Is.GreaterThan(0.1 * scene.Settings.ParticleMass * solver.ParticleCount * 0.5), "the piston moved the water");
+            var (momentum, impulse, catches, particles) = Rill.Sph.Host.Validation.ColliderCases.Piston(Gpu.Device, Rill.Sph.Host.Validation.CaseSize.Small);
+            TestContext.Progress.WriteLine($"piston impulse {impulse:E4} N s, water momentum {momentum:E4} kg m/s, {catches} clamp catches");
+            Assert.That(catches, Is.Zero, "no clamp changed the momentum");
+            double mass = 1000 * 1e-6 * particles;   // rho0 s^3 each, s = 1 cm at the small size
+            Assert.That(momentum / mass, Is.GreaterThan(0.05), "the piston moved the water at a tenth of its speed or more");
             Assert.That(momentum, Is.EqualTo(-impulse).Within(0.05 * momentum), "the water's momentum is the reaction to the piston's impulse");
         }
 
@@ -131,56 +113,11 @@ namespace Rill.Sph.Tests.Host
                 using var solver = new FluidSolver(device, DropOnASphere(colliders));
                 device.Dispatches.Clear();
                 solver.Step(3);
-                return device.Dispatches.Count(d => d.StartsWith("MoveColliders"));
+                return device.Dispatches.Where(d => d.Key.StartsWith("Integrate.MoveColliders")).Sum(d => d.Value);
             }
             Assert.That(Moves(), Is.Zero);
             Assert.That(Moves(Ball), Is.Zero);
             Assert.That(Moves(Ball, Ball.Moving(new Vector3(0, 0.1f, 0))), Is.EqualTo(3));
-        }
-
-        /// <summary>Records the kernel name of every dispatch.</summary>
-        sealed class CountingDevice : IComputeDevice
-        {
-            readonly IComputeDevice device;
-            public readonly List<string> Dispatches = new List<string>();
-
-            public CountingDevice(IComputeDevice device) => this.device = device;
-
-            public string Name => device.Name;
-            public IComputeShader LoadShader(string name) => new Shader(device.LoadShader(name), Dispatches);
-            public IComputeBuffer CreateBuffer(ComputeBufferKind kind, int count, int stride) => device.CreateBuffer(kind, count, stride);
-            public void Dispose() { }
-
-            sealed class Shader : IComputeShader
-            {
-                readonly IComputeShader shader;
-                readonly List<string> dispatches;
-                readonly Dictionary<int, string> names = new Dictionary<int, string>();
-
-                public Shader(IComputeShader shader, List<string> dispatches)
-                {
-                    this.shader = shader;
-                    this.dispatches = dispatches;
-                }
-
-                public string Name => shader.Name;
-                public int FindKernel(string name)
-                {
-                    int kernel = shader.FindKernel(name);
-                    names[kernel] = name;
-                    return kernel;
-                }
-                public int GetThreadGroupSizeX(int kernel) => shader.GetThreadGroupSizeX(kernel);
-                public void SetBuffer(int kernel, string name, IComputeBuffer buffer) => shader.SetBuffer(kernel, name, buffer);
-                public void SetConstantBuffer(string name, IComputeBuffer buffer) => shader.SetConstantBuffer(name, buffer);
-                public void SetInt(string name, int value) => shader.SetInt(name, value);
-
-                public void Dispatch(int kernel, int groupsX, int groupsY, int groupsZ)
-                {
-                    dispatches.Add(names[kernel]);
-                    shader.Dispatch(kernel, groupsX, groupsY, groupsZ);
-                }
-            }
         }
     }
 }

@@ -284,57 +284,5 @@ namespace Rill.Sph.Tests.Host
             Assert.That(reflection.Bindings.Single(b => b.Name == "EmitterPoints").ArrayStride, Is.EqualTo(16));
             Assert.That(Marshal.SizeOf<EmissionBatch>() % 16, Is.EqualTo(0));
         }
-
-        /// <summary>Passes everything to the device and counts dispatches per shader.kernel.</summary>
-        sealed class CountingDevice : IComputeDevice
-        {
-            readonly IComputeDevice device;
-            public readonly Dictionary<string, int> Dispatches = new Dictionary<string, int>();
-
-            public CountingDevice(IComputeDevice device) => this.device = device;
-
-            public string Name => device.Name;
-
-            public IComputeShader LoadShader(string name) => new CountingShader(device.LoadShader(name), Dispatches);
-
-            public IComputeBuffer CreateBuffer(ComputeBufferKind kind, int count, int stride) => device.CreateBuffer(kind, count, stride);
-
-            // The shared device outlives this view of it.
-            public void Dispose() { }
-        }
-
-        sealed class CountingShader : IComputeShader
-        {
-            readonly IComputeShader shader;
-            readonly Dictionary<string, int> dispatches;
-            readonly Dictionary<int, string> names = new Dictionary<int, string>();
-
-            public CountingShader(IComputeShader shader, Dictionary<string, int> dispatches)
-            {
-                this.shader = shader;
-                this.dispatches = dispatches;
-            }
-
-            public string Name => shader.Name;
-
-            public int FindKernel(string name)
-            {
-                int kernel = shader.FindKernel(name);
-                names[kernel] = $"{Name}.{name}";
-                return kernel;
-            }
-
-            public int GetThreadGroupSizeX(int kernel) => shader.GetThreadGroupSizeX(kernel);
-            public void SetBuffer(int kernel, string name, IComputeBuffer buffer) => shader.SetBuffer(kernel, name, buffer);
-            public void SetConstantBuffer(string name, IComputeBuffer buffer) => shader.SetConstantBuffer(name, buffer);
-            public void SetInt(string name, int value) => shader.SetInt(name, value);
-
-            public void Dispatch(int kernel, int groupsX, int groupsY, int groupsZ)
-            {
-                dispatches.TryGetValue(names[kernel], out int n);
-                dispatches[names[kernel]] = n + 1;
-                shader.Dispatch(kernel, groupsX, groupsY, groupsZ);
-            }
-        }
     }
 }
