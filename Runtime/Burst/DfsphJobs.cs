@@ -98,7 +98,8 @@ namespace Rill.Sph
             Densities[i] = M.RestDensity * volume;
             // A lone particle has no pressure.
             Factors[i] = D > 1e-6f * M.InvSmoothingRadius * M.InvSmoothingRadius ? 1 / D : 0;
-            BoundaryTerms[i] = float4(wall.Gradient, wall.Volume);
+            // w: the moving boundaries' flux sum_b v_b . G_b, as in Dfsph.compute; the container, the only boundary here, stands still.
+            BoundaryTerms[i] = float4(wall.Gradient, 0);
         }
     }
 
@@ -209,7 +210,7 @@ namespace Rill.Sph
             float3 vi = SortedVelocities[i].xyz;
             int3 cell = M.CellOf(xi);
 
-            float rate = dot(vi, BoundaryTerms[i].xyz);
+            float rate = dot(vi, BoundaryTerms[i].xyz) - BoundaryTerms[i].w;
             for (int dz = -1; dz <= 1; dz++)
             for (int dy = -1; dy <= 1; dy++)
             {

@@ -323,8 +323,7 @@ namespace Rill.Sph.Core
         {
             get
             {
-                var count = new uint[2];
-                context.Penetrations.GetData(count);
+                uint[] count = ReadCatches();
                 return (count[0], count[1]);
             }
         }
@@ -334,10 +333,17 @@ namespace Rill.Sph.Core
         {
             get
             {
-                var count = new uint[4];
-                context.Penetrations.GetData(count);
+                uint[] count = ReadCatches();
                 return (count[2], count[3]);
             }
+        }
+
+        // The clamp's four counters (SubstepContext.Penetrations) in one readback.
+        uint[] ReadCatches()
+        {
+            var count = new uint[4];
+            context.Penetrations.GetData(count);
+            return count;
         }
 
         /// <summary>
@@ -361,12 +367,11 @@ namespace Rill.Sph.Core
             Forces.GetData(slots.Forces);
             method.ReadPressures(slots, settings);
 
-            var (penetrations, contacts) = ClampCatches;
-            var (colliderPenetrations, colliderContacts) = ColliderCatches;
+            uint[] catches = ReadCatches();
             var state = new ParticleState(n)
             {
-                Penetrations = penetrations, SprayContacts = contacts,
-                ColliderPenetrations = colliderPenetrations, ColliderSprayContacts = colliderContacts,
+                Penetrations = catches[0], SprayContacts = catches[1],
+                ColliderPenetrations = catches[2], ColliderSprayContacts = catches[3],
             };
             for (int j = 0; j < n; j++)
             {
