@@ -25,10 +25,10 @@ namespace Rill.Sph
         public const float Relaxation = 0.5f;
 
         /// <summary>
-        /// MAX_STEP_DECOMPRESSION: the most compression one substep removes. A larger error removed in one jump
-        /// would set speeds of error h / dt, through the CFL condition ever shorter steps, and the solve ran away.
+        /// MAX_DECOMPRESSION_RATE: how fast (per second) the solve may remove compression. A larger error removed in
+        /// one jump would set speeds of error h / dt, through the CFL condition ever shorter steps, and the solve ran away.
         /// </summary>
-        public const float MaxStepDecompression = 0.1f;
+        public const float MaxDecompressionRate = 25f;
 
         /// <summary>DIVERGENCE_SOLVE and DENSITY_SOLVE: which solve a job serves, and its slot in SolveStates.</summary>
         public const int DivergenceSolve = 0, DensitySolve = 1;
@@ -185,7 +185,7 @@ namespace Rill.Sph
     /// ComputeResidual: the compression rate D rho~_i / Dt = sum_j V v_ij . grad W_ij + (v_i - v_b) . G_b (v_b = 0), the
     /// residual r_i (compression only: a free surface may expand) and the next c_i: r_i F_i for the divergence solve
     /// (Bender &amp; Koschier 2017, alg. 2), and for the density solve (alg. 3) a relaxed correction towards this
-    /// substep's target max(1, rho~_i - MaxStepDecompression), of either sign but not below -K_i (projected Jacobi: the
+    /// substep's target max(1, rho~_i - MaxDecompressionRate dt), of either sign but not below -K_i (projected Jacobi: the
     /// pressure may fall, but never into tension).
     /// </summary>
     [BurstCompile]
@@ -233,7 +233,7 @@ namespace Rill.Sph
             {
                 float dt = TimeStep[0];
                 float volume = Densities[i] / M.RestDensity;
-                float error = volume + dt * rate - max(1f, volume - DfsphDefines.MaxStepDecompression);
+                float error = volume + dt * rate - max(1f, volume - DfsphDefines.MaxDecompressionRate * dt);
                 residual = max(error, 0f);
                 Corrections[i] = max(DfsphDefines.Relaxation * error * Factors[i] / (dt * dt), -Kappa[i]);
             }

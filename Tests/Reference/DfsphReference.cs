@@ -22,11 +22,10 @@ namespace Rill.Sph.Core
         public readonly Double3[] ColliderImpulses, ColliderAngularImpulses;
 
         /// <summary>
-        /// A substep removes at most this much compression (MAX_STEP_DECOMPRESSION of Dfsph.compute): the solve aims
-        /// at max(1, rho~_i - 0.1), so a particle far over rest density is relaxed over several steps.
+        /// The solve removes compression at most this fast, per second (MAX_DECOMPRESSION_RATE of Dfsph.compute): it aims
+        /// at max(1, rho~_i - rate dt), so a particle far over rest density is relaxed over several steps whatever dt is.
         /// </summary>
-        public const double MaxStepDecompression = 0.1;
-
+        public const double MaxDecompressionRate = 25;
 
         /// <summary>The warm start of the constant-density solve is kept where rho~* is above 1 minus this (WARM_START_SLACK).</summary>
         public const double WarmStartSlack = 0.01;
@@ -313,6 +312,9 @@ namespace Rill.Sph.Core
             return 2 / rho * e * (1 + a) / (1 + a * e * e);
         }
 
+        /// <summary>The Jacobi share of particle i: omega min(1, rho0 / rho~_i), as a packing denser than the lattice needs (LocalRelaxation of Dfsph.compute).</summary>
+        double LocalRelaxation(int i) => relaxation * Math.Min(1, 1 / volumes[i]);
+
         /// <summary>
         /// The residual of a projected solve at pressure kappa: |error| where kappa &gt; 0, max(error, 0) where it is 0
         /// (Complementarity of Dfsph.compute).
@@ -320,7 +322,7 @@ namespace Rill.Sph.Core
         public static double Complementarity(double error, double kappa) => kappa > 0 ? Math.Abs(error) : Math.Max(error, 0);
 
         // The rate, the residual r_i and the next c_i of either solve: divergence c_i = omega rate_i F_i (0 where sparse),
-        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - 0.1); neither below -kappa_i,
+        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - MaxDecompressionRate dt); neither below -kappa_i,
         // so the pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
         // Returns the error: dt mean r_i for the divergence solve, mean r_i for density.
         double Residual(double[] kappa, bool divergence, double dt, int round)
@@ -335,13 +337,13 @@ namespace Rill.Sph.Core
                 if (divergence)
                 {
                     double f = divergenceFactors[i];
-                    next[i] = Math.Max(w * relaxation * rate * f + (w - 1) * corrections[i], -kappa[i]);
+                    next[i] = Math.Max(w * LocalRelaxation(i) * rate * f + (w - 1) * corrections[i], -kappa[i]);
                     if (f > 0) sum += Complementarity(rate, kappa[i]);
                 }
                 else
                 {
-                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - MaxStepDecompression);
-                    next[i] = Math.Max(w * relaxation * error * factors[i] / (dt * dt) + (w - 1) * corrections[i], -kappa[i]);
+                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - MaxDecompressionRate * dt);
+                    next[i] = Math.Max(w * LocalRelaxation(i) * error * factors[i] / (dt * dt) + (w - 1) * corrections[i], -kappa[i]);
                     sum += Complementarity(error, kappa[i]);
                 }
             }

@@ -96,7 +96,7 @@ namespace Rill.Sph.Tests.Host
         }
 
         // The constants the jobs keep apart from the cbuffers must be the shaders' #defines.
-        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "MAX_STEP_DECOMPRESSION", DfsphDefines.MaxStepDecompression)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "MAX_DECOMPRESSION_RATE", DfsphDefines.MaxDecompressionRate)]
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DIVERGENCE_SOLVE", DfsphDefines.DivergenceSolve)]
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DENSITY_SOLVE", DfsphDefines.DensitySolve)]
         [TestCase("Runtime/Shaders/Time/Integrate.compute", "SPRAY_DENSITY", IntegrateJob.SprayDensity)]

@@ -82,6 +82,57 @@ namespace Rill.Sph.Tests.Host
             Assert.That(fastest, Is.LessThan(0.2));
         }
 
+        // A block filled at a share of the rest spacing, in the middle of a tank; with gravity off only the solve moves it.
+        static FluidScene Compressed(float share, float timeStep, bool adaptive)
+        {
+            var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.3f)), Settings = FluidSettings.Water(0.02f) };
+            scene.Settings.Gravity = Vector3.Zero;
+            scene.Settings.TimeStep = timeStep;
+            scene.Settings.AdaptiveTimeStep = adaptive;
+            var lattice = new FluidScene { Container = scene.Container, Jitter = 0.05f, Settings = FluidSettings.Water(share * 0.02f) };
+            lattice.Blocks.Add(new FluidBlock(new Box(new Vector3(0.1f), new Vector3(0.2f))));
+            scene.Particles.AddRange(ParticleLattice.Fill(lattice));
+            return scene;
+        }
+
+        static double Fastest(ParticleState state) => state.Velocities.Take(state.Count).Max(v => Math.Sqrt(v.X * v.X + v.Y * v.Y + v.Z * v.Z));
+
+        /// <summary>
+        /// A block at half its rest spacing reads eight times rho0; packed that tight, the Jacobi operator's largest
+        /// eigenvalue is 6.2 times the lattice's, and with the lattice's relaxation its first solve diverged: 80 m/s in the
+        /// first 4 ms step, then NaN (the "block at half its rest spacing" hard case). Relaxed by rho0 / rho~ it expands.
+        /// </summary>
+        [Test]
+        public void ABlockAtHalfItsSpacingExpandsCalmly()
+        {
+            FluidScene scene = Compressed(0.5f, 4e-3f, adaptive: true);
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            solver.Step(5);
+            ParticleState state = solver.ReadState();
+            FluidDiagnostics d = FluidDiagnostics.Measure(state, scene.Settings, scene.Container);
+            TestContext.Progress.WriteLine($"half spacing: fastest {Fastest(state):0.000} m/s, mean compression {d.MeanCompression:0.000} after {solver.SimulatedTime * 1e3:0.#} ms");
+            Assert.That(d.NanCount, Is.Zero);
+            Assert.That(d.MeanCompression, Is.GreaterThan(4), "still far over rest density: the solve takes it back at its rate");
+            Assert.That(Fastest(state), Is.LessThan(1));
+        }
+
+        /// <summary>
+        /// The density solve takes compression back at most MAX_DECOMPRESSION_RATE per second, so the speeds it sets are
+        /// about that rate times h whatever the step: a share per substep (0.1) set speeds of 0.1 h / dt, and in the
+        /// 0.05 ms steps of a piston's impact threw its water at 15.7 m/s. A block at 0.9 of its spacing, fixed 0.05 ms steps.
+        /// </summary>
+        [Test]
+        public void TheSolveDecompressesAtARateWhateverTheStep()
+        {
+            FluidScene scene = Compressed(0.9f, 5e-5f, adaptive: false);
+            using var solver = new FluidSolver(Gpu.Device, scene);
+            solver.Step(20);
+            ParticleState state = solver.ReadState();
+            double bound = DfsphReference.MaxDecompressionRate * scene.Settings.SmoothingRadius;
+            TestContext.Progress.WriteLine($"0.9 spacing, 0.05 ms steps: fastest {Fastest(state):0.000} m/s against rate x h = {bound:0.###} m/s");
+            Assert.That(Fastest(state), Is.LessThan(bound));
+        }
+
         /// <summary>
         /// The closed form of the semi-iteration's weights (Golub & Varga 1961) is their recurrence: 1 for the plain rounds,
         /// then omega_2 = 2 / (2 - rho^2), omega_(k+1) = 4 / (4 - rho^2 omega_k), tending to 2 / (1 + sqrt(1 - rho^2)).

@@ -23,13 +23,18 @@ namespace Rill.Sph.Host.Validation
             public double MaxSpeedSeen, SpeedScale, WallSeconds;
             public int Steps;
 
+            /// <summary>The simulated time reached when the run ended: short of the duration when its clock stalled.</summary>
+            public double SimulatedTime, Duration;
+
             public bool Finished => Rejected == null;
+            public bool Stalled => Finished && SimulatedTime < Duration - 1e-9;
             public bool Healthy => Rejected != null || (Final.NanCount == 0 && Final.OutsideCount == 0);
             /// <summary>Finished, and no particle ever went faster than ten times the speeds the scene can explain.</summary>
-            public bool Calm => Finished && Healthy && MaxSpeedSeen <= 10 * SpeedScale;
+            public bool Calm => Finished && !Stalled && Healthy && MaxSpeedSeen <= 10 * SpeedScale;
 
             public string Summary => Rejected != null ? "refused: " + Rejected.Split('\n').Last().Trim()
-                : $"max speed {MaxSpeedSeen:0.##} m/s, NaN {Final.NanCount}, outside {Final.OutsideCount}, {Steps} steps";
+                : $"max speed {MaxSpeedSeen:0.##} m/s, NaN {Final.NanCount}, outside {Final.OutsideCount}, {Steps} steps" +
+                  (Stalled ? $", stalled at {SimulatedTime:0.####} of {Duration} s" : "");
         }
 
         static readonly Box Tank = new Box(Vector3.Zero, new Vector3(0.3f, 0.3f, 0.3f));
@@ -111,7 +116,7 @@ namespace Rill.Sph.Host.Validation
         public static Outcome Run(VulkanComputeDevice device, string name, FluidScene scene, double duration, double speedScale, bool adaptive)
         {
             scene.Settings.AdaptiveTimeStep = adaptive;
-            var outcome = new Outcome { Case = name, Adaptive = adaptive, SpeedScale = speedScale };
+            var outcome = new Outcome { Case = name, Adaptive = adaptive, SpeedScale = speedScale, Duration = duration };
             var problems = scene.Validate();
             if (problems.Count > 0)
             {
@@ -129,6 +134,7 @@ namespace Rill.Sph.Host.Validation
             });
             outcome.Final = FluidDiagnostics.Measure(last, scene.Settings, scene.Container);
             outcome.Steps = (int)solver.StepCount;
+            outcome.SimulatedTime = solver.SimulatedTime;
             return outcome;
         }
     }

@@ -10,7 +10,9 @@ namespace Rill.Sph.Host.Validation
     {
         /// <summary>
         /// Runs until the simulated time reaches duration, calling look every interval simulated seconds
-        /// (and at the start and the end) with the state; stops early when look returns false.
+        /// (and at the start and the end) with the state; stops early when look returns false, or with a last look
+        /// when the substeps exceed StepBudget times those of the fixed step (an adaptive clock that stalls, its steps
+        /// shrunk by runaway speeds, would otherwise never end: the caller sees SimulatedTime short of duration).
         /// Returns the wall seconds spent stepping.
         /// </summary>
         public static double Run(VulkanComputeDevice device, FluidSolver solver, double duration, double interval,
@@ -20,9 +22,15 @@ namespace Rill.Sph.Host.Validation
             double next = 0;
             FluidSettings settings = solver.Settings;
             int chunk = settings.AdaptiveTimeStep ? 10 : Math.Max(1, (int)Math.Floor(interval / settings.TimeStep));
+            long budget = solver.StepCount + StepBudget * (long)Math.Ceiling(duration / settings.TimeStep);
             while (true)
             {
                 double time = solver.SimulatedTime;
+                if (solver.StepCount >= budget)
+                {
+                    look(time, solver.ReadState());
+                    break;
+                }
                 if (time >= next - 1e-9 || time >= duration - 1e-9)
                 {
                     if (!look(time, solver.ReadState()) || time >= duration - 1e-9) break;
@@ -36,6 +44,9 @@ namespace Rill.Sph.Host.Validation
             }
             return wall.Elapsed.TotalSeconds;
         }
+
+        /// <summary>The most substeps a run may take, in substeps of the fixed step over the same duration.</summary>
+        public const int StepBudget = 1000;
 
         public static bool Healthy(FluidDiagnostics d) => d.NanCount == 0 && d.OutsideCount == 0;
     }
