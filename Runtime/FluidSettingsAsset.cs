@@ -15,54 +15,30 @@ namespace Rill.Sph
     }
 
     /// <summary>
-    /// The core's FluidSettings as an asset, so that scenes can share one and the inspector edits
-    /// it while the simulation runs. Ranges here only guide the sliders; Validate() is the rule.
+    /// The core's FluidSettings as an asset, so that scenes can share one and the inspector edits it while the
+    /// simulation runs. One serialized field per row of FluidSettings.Table, named by its key, and the method blocks as
+    /// the core's own classes; the tooltips, sliders and which block shows come from the table (FluidSettingsAssetEditor),
+    /// and FluidSettingsAssetTests checks these fields, ToSettings, ApplyPreset and Matches against the table.
+    /// Validate() is the rule.
     /// </summary>
     [CreateAssetMenu(fileName = "Fluid Settings", menuName = "Rill/Fluid Settings", order = 400)]
     public sealed class FluidSettingsAsset : ScriptableObject
     {
         static readonly FluidSettings Defaults = new FluidSettings();
 
-        [Tooltip("How pressure keeps the fluid incompressible. Dfsph (Bender & Koschier 2017, the default) keeps the density at rest with large steps; Muller2003 is the seed's method; Wcsph (Becker & Teschner 2007) is experimental. Dfsph and Wcsph use the cubic spline (set the radius to twice the spacing); Wcsph runs on the compute shaders only, Dfsph and Muller2003 on the Burst solver too. Documentation~/methods.md.")]
         public PressureMethod method = Defaults.Method;
-
-        [Tooltip("Distance between neighbouring particles at rest (m). Each particle carries rest density × spacing³ of mass. Changing it refills the fluid.")]
-        [Min(0.001f)] public float particleSpacing = Defaults.ParticleSpacing;
-
-        [Tooltip("Kernel support radius h (m), 1 to 4 times the spacing: twice the spacing for Dfsph and Wcsph, 1.7 times for Muller2003.")]
-        [Min(0.001f)] public float smoothingRadius = Defaults.SmoothingRadius;
-
-        [Tooltip("Rest density ρ0 (kg/m³); 1000 for water.")]
-        [Min(1f)] public float restDensity = Defaults.RestDensity;
-
-        [Tooltip("Muller2003 only: k in the equation of state p = k (ρ − ρ0) (m²/s²). Stiffer compresses less but needs shorter time steps: √k is the speed of sound.")]
-        [Min(1f)] public float stiffness = Defaults.Stiffness;
-
-        [Tooltip("Dynamic viscosity μ (Pa·s). 0 turns the viscosity pass off.")]
-        [Min(0f)] public float viscosity = Defaults.Viscosity;
-
-        [Tooltip("Length of one substep (s). Must stay below the stability limit min(0.5 h/√k, 0.125 h² ρ0/μ) unless the adaptive time step is on; with it, the longest a substep may be.")]
-        [Min(1e-6f)] public float timeStep = Defaults.TimeStep;
-
-        [Tooltip("Shorten each substep on the GPU to the limits of Morris, Fox & Zhu 1997, so fast or stiff scenes stay stable.")]
+        public float particleSpacing = Defaults.ParticleSpacing;
+        public float smoothingRadius = Defaults.SmoothingRadius;
+        public float restDensity = Defaults.RestDensity;
+        public float stiffness = Defaults.Stiffness;
+        public float viscosity = Defaults.Viscosity;
+        public float timeStep = Defaults.TimeStep;
         public bool adaptiveTimeStep = Defaults.AdaptiveTimeStep;
-
-        [Tooltip("λ in the adaptive limits λ h/(c + v_max) and λ √(h/a_max); Morris et al. use 0.25.")]
-        [Range(0.01f, 1f)] public float courantNumber = Defaults.CourantNumber;
-
-        [Tooltip("Share of its normal speed a particle keeps when it bounces off a wall.")]
-        [Range(0f, 1f)] public float restitution = Defaults.Restitution;
-
-        [Tooltip("Acceleration of gravity in world space (m/s²).")]
+        public float courantNumber = Defaults.CourantNumber;
+        public float restitution = Defaults.Restitution;
         public Vector3 gravity = new Vector3(Defaults.Gravity.X, Defaults.Gravity.Y, Defaults.Gravity.Z);
-
-        [Tooltip("How particles are put into cell order each substep. Both give the same order and bit-for-bit repeatable runs; Counting is faster.")]
         public NeighbourSort sort = Defaults.Sort;
-
-        [Tooltip("Dfsph's error bounds, iteration limits and warm start; read only when Method is Dfsph.")]
         public DfsphSettings dfsph = new DfsphSettings();
-
-        [Tooltip("Wcsph's speed of sound; read only when Method is Wcsph.")]
         public WcsphSettings wcsph = new WcsphSettings();
 
         /// <summary>The core settings, gravity still in world space.</summary>
@@ -112,7 +88,7 @@ namespace Rill.Sph
 
         /// <summary>Whether these are the values s was made from: running simulators compare each frame, so edits from the inspector and from scripts both take effect.</summary>
         public bool Matches(FluidSettings s) =>
-            s.Method == method && s.Dfsph.SameAs(dfsph ?? new DfsphSettings()) && s.Wcsph.SoundSpeed == (wcsph ?? new WcsphSettings()).SoundSpeed &&
+            s.Method == method && s.Dfsph.SameAs(dfsph ?? new DfsphSettings()) && s.Wcsph.SameAs(wcsph ?? new WcsphSettings()) &&
             s.ParticleSpacing == particleSpacing && s.SmoothingRadius == smoothingRadius && s.RestDensity == restDensity &&
             s.Stiffness == stiffness && s.Viscosity == viscosity && s.TimeStep == timeStep &&
             s.AdaptiveTimeStep == adaptiveTimeStep && s.CourantNumber == courantNumber && s.Restitution == restitution &&

@@ -8,53 +8,65 @@ namespace Rill.Sph.Core
     /// The physical and numerical parameters of a run, in SI units. The defaults are Water(): Dfsph at
     /// 2 cm spacing; Seed2003() keeps the defaults of Rill 0.1. Plain fields so that Unity can serialize
     /// them. Each method reads only its own block (Dfsph, Wcsph; Stiffness is Muller2003's) besides the
-    /// shared fields.
+    /// shared fields. Each field is a row of Table, which holds its doc, range and key; its initialiser is its default.
     /// </summary>
     [Serializable]
     public sealed class FluidSettings
     {
-        /// <summary>How pressure keeps the fluid incompressible (Documentation~/methods.md).</summary>
         public PressureMethod Method = PressureMethod.Dfsph;
-
-        /// <summary>Distance between neighbouring particles at rest (m); each particle carries RestDensity * spacing^3 of mass.</summary>
         public float ParticleSpacing = 0.02f;
-
-        /// <summary>Kernel support radius h (m), also the cell size of the neighbour grid; Wcsph and Dfsph's cubic spline wants twice the spacing.</summary>
         public float SmoothingRadius = 0.04f;
-
-        /// <summary>Rest density rho0 (kg/m^3).</summary>
         public float RestDensity = 1000f;
-
-        /// <summary>Muller2003 only: k in the equation of state p = k (rho - rho0) (m^2/s^2); sqrt(k) is the speed of sound.</summary>
         public float Stiffness = 300f;
-
-        /// <summary>Dynamic viscosity mu (Pa s); 0 skips the viscosity term altogether. Water is 0.001; the default, 0.01, damps what 2 cm particles cannot resolve.</summary>
         public float Viscosity = 0.01f;
-
-        /// <summary>Length of one substep (s); with AdaptiveTimeStep, the longest a substep may be.</summary>
         public float TimeStep = 4e-3f;
-
-        /// <summary>
-        /// Shorten each substep on the GPU to the limits of Morris, Fox &amp; Zhu 1997 (sec. 2.4):
-        /// CourantNumber h / (c + v_max), CourantNumber sqrt(h / a_max) and 0.125 h^2 / nu, with c the
-        /// method's speed of sound (none for Dfsph: its limit is the CFL condition on velocity).
-        /// </summary>
         public bool AdaptiveTimeStep = true;
-
-        /// <summary>lambda in the adaptive limits; Morris et al. use 0.25.</summary>
         public float CourantNumber = 0.25f;
-
-        /// <summary>Share of the normal speed a particle keeps when it bounces off a wall (0..1).</summary>
         public float Restitution = 0.3f;
-
-        /// <summary>Acceleration of gravity (m/s^2).</summary>
         public Vector3 Gravity = new Vector3(0f, -9.81f, 0f);
-
-        /// <summary>How particles are put into cell order each substep; the result is the same neighbour sets.</summary>
         public NeighbourSort Sort = NeighbourSort.Counting;
-
         public DfsphSettings Dfsph = new DfsphSettings();
         public WcsphSettings Wcsph = new WcsphSettings();
+
+        public static readonly SettingsTable Table = new SettingsTable(() => new FluidSettings())
+        {
+            Setting.Choice<FluidSettings, PressureMethod>(nameof(Method), s => (int)s.Method, (s, v) => s.Method = (PressureMethod)v,
+                "How pressure keeps the fluid incompressible (methods.md): dfsph (Bender & Koschier 2017, the default) keeps the density at " +
+                "rest with large steps; muller2003 is the seed's method (Müller, Charypar & Gross 2003); wcsph (Becker & Teschner 2007) is " +
+                "experimental. Dfsph and Wcsph use the cubic spline: set the radius to twice the spacing."),
+            Setting.Number(nameof(ParticleSpacing), (FluidSettings s) => ref s.ParticleSpacing, Interval.Above(0f),
+                "Distance s between neighbouring particles at rest (m); each particle carries restDensity · s³ of mass.", unit: "m"),
+            Setting.Number(nameof(SmoothingRadius), (FluidSettings s) => ref s.SmoothingRadius, Interval.Above(0f),
+                "Kernel support radius h (m), also the cell size of the neighbour grid: twice the spacing for Dfsph's and Wcsph's cubic " +
+                "spline, 1.7 times for Muller2003.", unit: "m", rule: $"{MinSmoothingRatio} to {MaxSmoothingRatio} times particleSpacing"),
+            Setting.Number(nameof(RestDensity), (FluidSettings s) => ref s.RestDensity, Interval.Above(0f),
+                "Rest density ρ0 (kg/m³); 1000 for water.", unit: "kg/m³"),
+            Setting.Number(nameof(Stiffness), (FluidSettings s) => ref s.Stiffness, Interval.Above(0f),
+                "k in the equation of state p = k (ρ − ρ0) (m²/s²); √k is the speed of sound. Stiffer compresses less but needs shorter steps.",
+                unit: "m²/s²").Of(PressureMethod.Muller2003),
+            Setting.Number(nameof(Viscosity), (FluidSettings s) => ref s.Viscosity, Interval.AtLeast(0f),
+                "Dynamic viscosity μ (Pa·s); 0 skips the viscosity pass. Water is 0.001; the default, 0.01, damps what 2 cm particles cannot resolve.",
+                unit: "Pa·s"),
+            Setting.Number(nameof(TimeStep), (FluidSettings s) => ref s.TimeStep, Interval.OpenClosed(0f, MaxTimeStep),
+                "Length of one substep (s); with adaptiveTimeStep, the longest a substep may be.", unit: "s",
+                rule: "without adaptiveTimeStep at most the stability limit min(0.5 h / c, 0.125 h² ρ0 / μ)"),
+            Setting.Flag(nameof(AdaptiveTimeStep), (FluidSettings s) => ref s.AdaptiveTimeStep,
+                "Choose each substep on the GPU: min(timeStep, λ h / (c + v_max), λ √(h / a_max), 0.125 h² ρ0 / μ) (Morris, Fox & Zhu 1997, " +
+                "sec. 2.4), c the method's speed of sound (√k, wcsph.soundSpeed; none for Dfsph, whose limit is the CFL condition on velocity)."),
+            Setting.Number(nameof(CourantNumber), (FluidSettings s) => ref s.CourantNumber, Interval.OpenClosed(0f, MaxCourantNumber),
+                "λ in the adaptive step's limits; Morris et al. use 0.25."),
+            Setting.Number(nameof(Restitution), (FluidSettings s) => ref s.Restitution, Interval.Closed(0f, 1f),
+                "Share of its normal speed a particle keeps when it bounces off a wall."),
+            Setting.Vector(nameof(Gravity), (FluidSettings s) => ref s.Gravity,
+                "Acceleration of gravity (m/s²); the Unity asset gives it in world space.", unit: "m/s²"),
+            Setting.Choice<FluidSettings, NeighbourSort>(nameof(Sort), s => (int)s.Sort, (s, v) => s.Sort = (NeighbourSort)v,
+                "How particles are put into cell order each substep: counting (stable: ties kept in particle order) or bitonic (the same " +
+                "order, slower); both give the same neighbour sets and repeat bit for bit."),
+            Setting.Block<FluidSettings, DfsphSettings>(nameof(Dfsph), s => s.Dfsph, (s, v) => s.Dfsph = v, DfsphSettings.Table,
+                "Dfsph's error bounds, iteration limits and warm starts.").Of(PressureMethod.Dfsph),
+            Setting.Block<FluidSettings, WcsphSettings>(nameof(Wcsph), s => s.Wcsph, (s, v) => s.Wcsph = v, WcsphSettings.Table,
+                "Wcsph's speed of sound.").Of(PressureMethod.Wcsph),
+        };
 
         public const float MinSmoothingRatio = 1f;
         public const float MaxSmoothingRatio = 4f;
@@ -124,41 +136,22 @@ namespace Rill.Sph.Core
             AdaptiveTimeStep = false,
         };
 
+        /// <summary>A copy that shares no method block.</summary>
         public FluidSettings Clone()
         {
-            var copy = (FluidSettings)MemberwiseClone();
-            copy.Dfsph = (Dfsph ?? new DfsphSettings()).Clone();
-            copy.Wcsph = (Wcsph ?? new WcsphSettings()).Clone();
+            var copy = new FluidSettings();
+            Table.Copy(this, copy);
             return copy;
         }
 
-        /// <summary>Every problem at once, each naming the parameter, its value and what is allowed.</summary>
+        /// <summary>Every row of Table equal, the method blocks' too; allocates nothing.</summary>
+        public bool SameAs(FluidSettings o) => Table.Same(this, o);
+
+        /// <summary>Every problem at once, each naming the parameter, its value and what is allowed: Table's rows, then the rules between them.</summary>
         public IReadOnlyList<SettingsProblem> Validate()
         {
             var problems = new List<SettingsProblem>();
-            Positive(problems, nameof(ParticleSpacing), ParticleSpacing);
-            Positive(problems, nameof(SmoothingRadius), SmoothingRadius);
-            Positive(problems, nameof(RestDensity), RestDensity);
-            if (!Enum.IsDefined(typeof(PressureMethod), Method))
-                problems.Add(new SettingsProblem(nameof(Method), Method.ToString(), "Dfsph, Wcsph or Muller2003"));
-            Positive(problems, nameof(Stiffness), Stiffness);
-            if (Method == PressureMethod.Dfsph)
-                (Dfsph ?? new DfsphSettings()).Validate(problems);
-            if (Method == PressureMethod.Wcsph)
-                (Wcsph ?? new WcsphSettings()).Validate(problems);
-            InRange(problems, nameof(Viscosity), Viscosity, 0f, float.MaxValue, "a finite number >= 0");
-            InRange(problems, nameof(TimeStep), TimeStep, float.Epsilon, MaxTimeStep, $"a finite number in (0, {MaxTimeStep}] s");
-            InRange(problems, nameof(Restitution), Restitution, 0f, 1f, "a number in [0, 1]");
-            InRange(problems, nameof(CourantNumber), CourantNumber, float.Epsilon, MaxCourantNumber, $"a number in (0, {MaxCourantNumber}]");
-            if (Sort != NeighbourSort.Counting && Sort != NeighbourSort.Bitonic)
-                problems.Add(new SettingsProblem(nameof(Sort), Sort.ToString(), "Counting or Bitonic"));
-            for (int axis = 0; axis < 3; axis++)
-            {
-                float g = axis == 0 ? Gravity.X : axis == 1 ? Gravity.Y : Gravity.Z;
-                if (!IsFinite(g))
-                    problems.Add(new SettingsProblem($"{nameof(Gravity)}.{"xyz"[axis]}", g, "a finite number"));
-            }
-
+            Table.Validate(this, "", Method, problems);
             if (IsFinite(ParticleSpacing) && ParticleSpacing > 0 && IsFinite(SmoothingRadius) && SmoothingRadius > 0)
             {
                 float ratio = SmoothingRadius / ParticleSpacing;
@@ -172,15 +165,6 @@ namespace Rill.Sph.Core
                     $"at most {StableTimeStep:G3} s, the stability limit min(0.5 h / c, 0.125 h^2 rho0 / mu) of these settings; " +
                     "shorten it, or turn on AdaptiveTimeStep"));
             return problems;
-        }
-
-        static void Positive(List<SettingsProblem> problems, string name, float value)
-            => InRange(problems, name, value, float.Epsilon, float.MaxValue, "a finite number > 0");
-
-        internal static void InRange(List<SettingsProblem> problems, string name, float value, float min, float max, string allowed)
-        {
-            if (!IsFinite(value) || value < min || value > max)
-                problems.Add(new SettingsProblem(name, value, allowed));
         }
 
         internal static bool IsFinite(float x) => !float.IsNaN(x) && !float.IsInfinity(x);

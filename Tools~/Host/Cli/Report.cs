@@ -81,24 +81,7 @@ namespace Rill.Sph.Host.Cli
                 ["kernelTimingProblem"] = run.TimingProblem,
                 ["diagnostics"] = Diagnostics(run.Final),
                 ["failure"] = run.Failure,
-                ["settings"] = new Dictionary<string, object>
-                {
-                    ["method"] = s.Method.ToString().ToLowerInvariant(),
-                    ["particleSpacing"] = s.ParticleSpacing,
-                    ["smoothingRadius"] = s.SmoothingRadius,
-                    ["restDensity"] = s.RestDensity,
-                    ["stiffness"] = s.Stiffness,
-                    ["viscosity"] = s.Viscosity,
-                    ["timeStep"] = s.TimeStep,
-                    ["restitution"] = s.Restitution,
-                    ["gravity"] = new[] { s.Gravity.X, s.Gravity.Y, s.Gravity.Z },
-                    ["sort"] = s.Sort.ToString().ToLowerInvariant(),
-                    ["adaptiveTimeStep"] = s.AdaptiveTimeStep,
-                    ["courantNumber"] = s.CourantNumber,
-                    ["particleMass"] = s.ParticleMass,
-                    ["dfsph"] = s.Method == PressureMethod.Dfsph ? s.Dfsph : null,
-                    ["wcsph"] = s.Method == PressureMethod.Wcsph ? s.Wcsph : null,
-                },
+                ["settings"] = Settings(s),
                 ["history"] = run.History.Select(h => new Dictionary<string, object>
                 {
                     ["step"] = h.Step,
@@ -106,6 +89,14 @@ namespace Rill.Sph.Host.Cli
                     ["diagnostics"] = Diagnostics(h.Diagnostics),
                 }).ToList(),
             };
+        }
+
+        /// <summary>The settings used, in the scene format's keys (FluidSettings.Table), with the derived particleMass; a method block its method does not run is null.</summary>
+        public static Dictionary<string, object> Settings(FluidSettings s)
+        {
+            Dictionary<string, object> echo = FluidSettings.Table.Echo(s, s.Method);
+            echo["particleMass"] = s.ParticleMass;
+            return echo;
         }
 
         public static Dictionary<string, object> Diagnostics(FluidDiagnostics d) => new Dictionary<string, object>

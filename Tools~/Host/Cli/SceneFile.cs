@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using System.Numerics;
 using System.Text.Json;
 using Rill.Sph.Core;
@@ -538,65 +539,30 @@ namespace Rill.Sph.Host.Cli
                 throw new UsageException($"{reader.Where}: 'camera.light' = [0, 0, 0]: must be a direction towards the light, not zero");
         }
 
-        static void ReadSettings(Reader reader, JsonElement e, FluidSettings s)
-        {
-            reader.Object(e, "settings", "method", "particleSpacing", "smoothingRadius", "restDensity", "stiffness", "viscosity", "timeStep", "restitution",
-                "gravity", "sort", "adaptiveTimeStep", "courantNumber", "dfsph", "wcsph");
-            foreach (JsonProperty p in e.EnumerateObject())
-            {
-                string field = "settings." + p.Name;
-                switch (p.Name)
-                {
-                    case "particleSpacing": s.ParticleSpacing = reader.Single(p.Value, field); break;
-                    case "smoothingRadius": s.SmoothingRadius = reader.Single(p.Value, field); break;
-                    case "restDensity": s.RestDensity = reader.Single(p.Value, field); break;
-                    case "stiffness": s.Stiffness = reader.Single(p.Value, field); break;
-                    case "viscosity": s.Viscosity = reader.Single(p.Value, field); break;
-                    case "timeStep": s.TimeStep = reader.Single(p.Value, field); break;
-                    case "restitution": s.Restitution = reader.Single(p.Value, field); break;
-                    case "gravity": s.Gravity = reader.Vector(p.Value, field); break;
-                    case "adaptiveTimeStep": s.AdaptiveTimeStep = reader.Bool(p.Value, field); break;
-                    case "courantNumber": s.CourantNumber = reader.Single(p.Value, field); break;
-                    case "method":
-                        string method = reader.String(p.Value, field);
-                        if (method == "dfsph") s.Method = PressureMethod.Dfsph;
-                        else if (method == "wcsph") s.Method = PressureMethod.Wcsph;
-                        else if (method == "muller2003") s.Method = PressureMethod.Muller2003;
-                        else throw new UsageException($"{reader.Where}: '{field}' = '{method}': must be \"dfsph\", \"wcsph\" or \"muller2003\"");
-                        break;
-                    case "dfsph": ReadDfsph(reader, p.Value, s.Dfsph); break;
-                    case "wcsph":
-                        reader.Object(p.Value, field, "soundSpeed");
-                        if (p.Value.TryGetProperty("soundSpeed", out JsonElement c)) s.Wcsph.SoundSpeed = reader.Single(c, field + ".soundSpeed");
-                        break;
-                    case "sort":
-                        string sort = reader.String(p.Value, field);
-                        if (sort == "counting") s.Sort = NeighbourSort.Counting;
-                        else if (sort == "bitonic") s.Sort = NeighbourSort.Bitonic;
-                        else throw new UsageException($"{reader.Where}: '{field}' = '{sort}': must be \"counting\" or \"bitonic\"");
-                        break;
-                }
-            }
-        }
+        // Every key, type and range of "settings" comes from the settings tables (FluidSettings.Table and its method blocks).
+        static void ReadSettings(Reader reader, JsonElement e, FluidSettings s) => ReadBlock(reader, e, "settings", FluidSettings.Table, s);
 
-        static void ReadDfsph(Reader reader, JsonElement e, DfsphSettings d)
+        static void ReadBlock(Reader reader, JsonElement e, string where, SettingsTable table, object block)
         {
-            reader.Object(e, "settings.dfsph", "maxDensityError", "maxDivergenceError", "minDensityIterations", "minDivergenceIterations",
-                "maxIterations", "divergenceSolve", "warmStart", "chebyshevRho", "chebyshevStart");
+            reader.Object(e, where, table.Rows.Select(r => r.Key).ToArray());
             foreach (JsonProperty p in e.EnumerateObject())
             {
-                string field = "settings.dfsph." + p.Name;
-                switch (p.Name)
+                string field = where + "." + p.Name;
+                switch (table.Find(p.Name))
                 {
-                    case "maxDensityError": d.MaxDensityError = reader.Single(p.Value, field); break;
-                    case "maxDivergenceError": d.MaxDivergenceError = reader.Single(p.Value, field); break;
-                    case "minDensityIterations": d.MinDensityIterations = (int)reader.UInt(p.Value, field); break;
-                    case "minDivergenceIterations": d.MinDivergenceIterations = (int)reader.UInt(p.Value, field); break;
-                    case "maxIterations": d.MaxIterations = (int)Math.Min(reader.UInt(p.Value, field), int.MaxValue); break;
-                    case "divergenceSolve": d.DivergenceSolve = reader.Bool(p.Value, field); break;
-                    case "warmStart": d.WarmStart = reader.Single(p.Value, field); break;
-                    case "chebyshevRho": d.ChebyshevRho = reader.Single(p.Value, field); break;
-                    case "chebyshevStart": d.ChebyshevStart = (int)Math.Min(reader.UInt(p.Value, field), int.MaxValue); break;
+                    case NumberSetting n: n.Value(block) = reader.Single(p.Value, field); break;
+                    case IntegerSetting i: i.Value(block) = (int)Math.Min(reader.UInt(p.Value, field), int.MaxValue); break;
+                    case FlagSetting f: f.Value(block) = reader.Bool(p.Value, field); break;
+                    case VectorSetting v: v.Value(block) = reader.Vector(p.Value, field); break;
+                    case ChoiceSetting c:
+                        string name = reader.String(p.Value, field);
+                        int? value = c.Parse(name);
+                        if (value == null || name != name.ToLowerInvariant())
+                            throw new UsageException($"{reader.Where}: '{field}' = '{name}': must be {ChoiceSetting.OneOf(c.Names.Select(x => $"\"{x.ToLowerInvariant()}\"").ToList())}");
+                        c.Set(block, value.Value);
+                        break;
+                    case BlockSetting b: ReadBlock(reader, p.Value, field, b.Table, b.Get(block)); break;
+                    case Setting other: throw new NotSupportedException($"{field}: the scene reader has no case for {other.GetType().Name}");
                 }
             }
         }

@@ -20,6 +20,7 @@ namespace UnityEditor
     public class SerializedObject
     {
         public SerializedProperty FindProperty(string propertyPath) => throw null;
+        public void Update() => throw null;
         public bool ApplyModifiedProperties() => throw null;
     }
 
@@ -27,6 +28,7 @@ namespace UnityEditor
     public class SerializedProperty
     {
         public Object objectReferenceValue { get => throw null; set => throw null; }
+        public SerializedProperty FindPropertyRelative(string relativePropertyPath) => throw null;
     }
 
     // CustomEditor.html: not sealed (CustomEditorForRenderPipelineAttribute derives from it), no AttributeUsage.
@@ -45,8 +47,17 @@ namespace UnityEditor
         public static void Space() => throw null;
         public static void LabelField(string label, GUIStyle style, params GUILayoutOption[] options) => throw null;
         public static void LabelField(string label, string label2, params GUILayoutOption[] options) => throw null;
+        public static void LabelField(GUIContent label, GUIStyle style, params GUILayoutOption[] options) => throw null;
+        public static bool PropertyField(SerializedProperty property, GUIContent label, params GUILayoutOption[] options) => throw null;
+        public static void Slider(SerializedProperty property, float leftValue, float rightValue, GUIContent label, params GUILayoutOption[] options) => throw null;
         public static Rect BeginHorizontal(params GUILayoutOption[] options) => throw null;
         public static void EndHorizontal() => throw null;
+    }
+
+    // EditorGUI.html (EditorGUI-indentLevel.html)
+    public sealed class EditorGUI
+    {
+        public static int indentLevel { get => throw null; set => throw null; }
     }
 
     // EditorStyles.html (EditorStyles-boldLabel.html)

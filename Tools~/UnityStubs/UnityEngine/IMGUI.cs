@@ -18,4 +18,10 @@ namespace UnityEngine
 
     // GUILayoutOption.html
     public sealed class GUILayoutOption { }
+
+    // GUIContent.html (GUIContent-ctor.html: text and tooltip)
+    public class GUIContent
+    {
+        public GUIContent(string text, string tooltip) => throw null;
+    }
 }

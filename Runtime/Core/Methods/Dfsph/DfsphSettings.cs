@@ -3,50 +3,51 @@ using System.Collections.Generic;
 
 namespace Rill.Sph.Core
 {
-    /// <summary>The parameters of the Dfsph method only (Documentation~/methods.md, "Dfsph").</summary>
+    /// <summary>
+    /// The parameters of the Dfsph method only (Documentation~/methods.md, "Dfsph"). Each field is a row of Table, which
+    /// holds its doc, range and key; its initialiser is its default.
+    /// </summary>
     [Serializable]
     public sealed class DfsphSettings
     {
-        /// <summary>
-        /// The constant-density solve stops when the mean residual is at most this: the predicted compression
-        /// max(rho* / rho0 - 1, 0), and |rho* / rho0 - 1| where the particle carries pressure (methods.md, "Dfsph").
-        /// </summary>
         public float MaxDensityError = 5e-4f;
-
-        /// <summary>The divergence-free solve stops when dt times the mean compression rate is at most this.</summary>
         public float MaxDivergenceError = 1e-3f;
-
-        /// <summary>Fewest iterations of the constant-density solve, however small the error.</summary>
         public int MinDensityIterations = 2;
-
-        /// <summary>Fewest iterations of the divergence-free solve.</summary>
         public int MinDivergenceIterations = 1;
-
-        /// <summary>Most iterations of either solve in one substep.</summary>
         public int MaxIterations = 100;
-
-        /// <summary>Run the divergence-free solve (Bender &amp; Koschier 2017, sec. 4.2); off saves work and costs stability.</summary>
         public bool DivergenceSolve = true;
-
-        /// <summary>
-        /// Share of the last substep's pressure the constant-density solve starts from (0 = cold start, 1 = all of it),
-        /// where this substep's predicted density exceeds rho0. All of it is safe because the stop test counts a carried
-        /// pressure that makes the fluid expand as error (Documentation~/methods.md, "Dfsph").
-        /// </summary>
         public float WarmStart = 0.75f;
-
-        /// <summary>Share of the last substep's pressure the divergence-free solve starts from, where the flow compresses.</summary>
         public float DivergenceWarmStart = 0.5f;
-
-        /// <summary>
-        /// The Chebyshev semi-iteration's estimate of the Jacobi iteration's spectral radius (both solves; 0 = plain Jacobi):
-        /// after ChebyshevStart plain rounds, each round's increment is omega_k times the Jacobi correction plus (omega_k - 1)
-        /// times the last increment. 0.95 took the fewest rounds of 0.9, 0.95 and 0.98 (Documentation~/methods.md, "Dfsph").
-        /// </summary>
         public float ChebyshevRho = 0.95f;
-
-        /// <summary>Plain Jacobi rounds before the Chebyshev semi-iteration starts.</summary>
         public int ChebyshevStart = 1;
+
+        public static readonly SettingsTable Table = new SettingsTable(() => new DfsphSettings())
+        {
+            Setting.Number(nameof(MaxDensityError), (DfsphSettings s) => ref s.MaxDensityError, Interval.Closed(1e-6f, 0.1f),
+                "The constant-density solve stops when its mean residual is at most this: the predicted compression max(ρ*/ρ0 − 1, 0), " +
+                "and |ρ*/ρ0 − 1| where a particle carries pressure (methods.md, \"Dfsph\")."),
+            Setting.Number(nameof(MaxDivergenceError), (DfsphSettings s) => ref s.MaxDivergenceError, Interval.Closed(1e-6f, 1f),
+                "The divergence-free solve stops when dt times the mean compression rate is at most this."),
+            Setting.Integer(nameof(MinDensityIterations), (DfsphSettings s) => ref s.MinDensityIterations, 0, s => s.MaxIterations, nameof(MaxIterations),
+                "Fewest iterations of the constant-density solve, however small the error."),
+            Setting.Integer(nameof(MinDivergenceIterations), (DfsphSettings s) => ref s.MinDivergenceIterations, 0, s => s.MaxIterations, nameof(MaxIterations),
+                "Fewest iterations of the divergence-free solve."),
+            Setting.Integer(nameof(MaxIterations), (DfsphSettings s) => ref s.MaxIterations, 1, MaxIterationLimit,
+                "Most iterations of either solve in one substep."),
+            Setting.Flag(nameof(DivergenceSolve), (DfsphSettings s) => ref s.DivergenceSolve,
+                "Run the divergence-free solve (Bender & Koschier 2017, sec. 4.2); off saves work and costs stability."),
+            Setting.Number(nameof(WarmStart), (DfsphSettings s) => ref s.WarmStart, Interval.Closed(0f, 1f),
+                "Share of the last substep's pressure the constant-density solve starts from (0 = cold start, 1 = all of it), where this " +
+                "substep's predicted density exceeds ρ0. All of it is safe: the stop test counts a carried pressure that makes the fluid expand as error."),
+            Setting.Number(nameof(DivergenceWarmStart), (DfsphSettings s) => ref s.DivergenceWarmStart, Interval.Closed(0f, 1f),
+                "Share of the last substep's pressure the divergence-free solve starts from, where the flow compresses."),
+            Setting.Number(nameof(ChebyshevRho), (DfsphSettings s) => ref s.ChebyshevRho, Interval.ClosedOpen(0f, 1f),
+                "The Chebyshev semi-iteration's estimate of the Jacobi iteration's spectral radius (both solves): after chebyshevStart plain " +
+                "rounds, each round's increment is ω_k times the Jacobi correction plus (ω_k − 1) times the last one. 0.95 took the fewest " +
+                "rounds of 0.9, 0.95 and 0.98 (methods.md, \"Dfsph\").", note: "0: off"),
+            Setting.Integer(nameof(ChebyshevStart), (DfsphSettings s) => ref s.ChebyshevStart, 0, s => s.MaxIterations, nameof(MaxIterations),
+                "Plain Jacobi rounds before the Chebyshev semi-iteration starts."),
+        };
 
         public const int MaxIterationLimit = 1000;
 
@@ -58,29 +59,7 @@ namespace Rill.Sph.Core
 
         public DfsphSettings Clone() => (DfsphSettings)MemberwiseClone();
 
-        /// <summary>Every field equal (DfsphSettingsTests sets each field in turn and sees it count).</summary>
-        public bool SameAs(DfsphSettings o) =>
-            MaxDensityError == o.MaxDensityError && MaxDivergenceError == o.MaxDivergenceError &&
-            MinDensityIterations == o.MinDensityIterations && MinDivergenceIterations == o.MinDivergenceIterations &&
-            MaxIterations == o.MaxIterations && DivergenceSolve == o.DivergenceSolve && WarmStart == o.WarmStart &&
-            DivergenceWarmStart == o.DivergenceWarmStart && ChebyshevRho == o.ChebyshevRho && ChebyshevStart == o.ChebyshevStart;
-
-        internal void Validate(List<SettingsProblem> problems)
-        {
-            FluidSettings.InRange(problems, "Dfsph." + nameof(MaxDensityError), MaxDensityError, 1e-6f, 0.1f, "a number in [1e-06, 0.1]");
-            FluidSettings.InRange(problems, "Dfsph." + nameof(MaxDivergenceError), MaxDivergenceError, 1e-6f, 1f, "a number in [1e-06, 1]");
-            FluidSettings.InRange(problems, "Dfsph." + nameof(WarmStart), WarmStart, 0f, 1f, "a number in [0, 1]");
-            FluidSettings.InRange(problems, "Dfsph." + nameof(DivergenceWarmStart), DivergenceWarmStart, 0f, 1f, "a number in [0, 1]");
-            if (!(ChebyshevRho >= 0f && ChebyshevRho < 1f))
-                problems.Add(new SettingsProblem("Dfsph." + nameof(ChebyshevRho), ChebyshevRho.ToString(System.Globalization.CultureInfo.InvariantCulture), "a number in [0, 1) (0: off)"));
-            if (ChebyshevStart < 0 || ChebyshevStart > MaxIterations)
-                problems.Add(new SettingsProblem("Dfsph." + nameof(ChebyshevStart), ChebyshevStart.ToString(), $"an integer in [0, MaxIterations = {MaxIterations}]"));
-            if (MaxIterations < 1 || MaxIterations > MaxIterationLimit)
-                problems.Add(new SettingsProblem("Dfsph." + nameof(MaxIterations), MaxIterations.ToString(), $"an integer in [1, {MaxIterationLimit}]"));
-            if (MinDensityIterations < 0 || MinDensityIterations > MaxIterations)
-                problems.Add(new SettingsProblem("Dfsph." + nameof(MinDensityIterations), MinDensityIterations.ToString(), $"an integer in [0, MaxIterations = {MaxIterations}]"));
-            if (MinDivergenceIterations < 0 || MinDivergenceIterations > MaxIterations)
-                problems.Add(new SettingsProblem("Dfsph." + nameof(MinDivergenceIterations), MinDivergenceIterations.ToString(), $"an integer in [0, MaxIterations = {MaxIterations}]"));
-        }
+        /// <summary>Every row of Table equal.</summary>
+        public bool SameAs(DfsphSettings o) => Table.Same(this, o);
     }
 }
