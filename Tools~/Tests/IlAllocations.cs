@@ -17,7 +17,7 @@ namespace Rill.Sph.Tests.Host
     /// (String.Concat, String.Format, interpolated-string handlers), and GetEnumerator through IEnumerable&lt;T&gt;,
     /// which boxes a List's struct enumerator. Excepted is the delegate of a lambda that captures nothing: the
     /// compiler builds it once and keeps it in a static field ("newobj; dup; stsfld"). Calls are not followed: what
-    /// Unity's own API allocates inside is not seen here.
+    /// Unity's own API allocates inside is not seen here. FieldsUsedBy lists the fields a method reads and writes.
     /// </summary>
     public sealed class IlAllocations : IDisposable
     {
@@ -78,12 +78,33 @@ namespace Rill.Sph.Tests.Host
         string Name(TypeDefinition t) =>
             (t.Namespace.IsNil ? "" : reader.GetString(t.Namespace) + ".") + reader.GetString(t.Name);
 
-        IEnumerable<string> Scan(MethodDefinitionHandle method)
+        /// <summary>
+        /// The fields each method `name` of type `fullName` loads ("ld Type::field": ldfld, ldflda, ldsfld, ldsflda) and
+        /// stores ("st Type::field": stfld, stsfld), e.g. to see that a conversion reads and writes every field it should.
+        /// </summary>
+        public HashSet<string> FieldsUsedBy(string fullName, string name)
         {
-            MethodDefinition definition = reader.GetMethodDefinition(method);
-            if (definition.RelativeVirtualAddress == 0) yield break;
-            byte[] il = pe.GetMethodBody(definition.RelativeVirtualAddress).GetILBytes();
+            var used = new HashSet<string>(StringComparer.Ordinal);
+            foreach (MethodDefinitionHandle m in reader.GetTypeDefinition(Find(fullName)).GetMethods().Where(m => reader.GetString(reader.GetMethodDefinition(m).Name) == name))
+                foreach (var (op, token) in Decode(m))
+                {
+                    bool load = op == OpCodes.Ldfld || op == OpCodes.Ldflda || op == OpCodes.Ldsfld || op == OpCodes.Ldsflda;
+                    if (!load && op != OpCodes.Stfld && op != OpCodes.Stsfld) continue;
+                    EntityHandle field = MetadataTokens.EntityHandle(token);
+                    string fieldName = field.Kind == HandleKind.FieldDefinition
+                        ? $"{TypeName(reader.GetFieldDefinition((FieldDefinitionHandle)field).GetDeclaringType())}::{reader.GetString(reader.GetFieldDefinition((FieldDefinitionHandle)field).Name)}"
+                        : $"{TypeName(reader.GetMemberReference((MemberReferenceHandle)field).Parent)}::{reader.GetString(reader.GetMemberReference((MemberReferenceHandle)field).Name)}";
+                    used.Add((load ? "ld " : "st ") + fieldName);
+                }
+            return used;
+        }
+
+        List<(OpCode op, int token)> Decode(MethodDefinitionHandle method)
+        {
             var instructions = new List<(OpCode op, int token)>();
+            MethodDefinition definition = reader.GetMethodDefinition(method);
+            if (definition.RelativeVirtualAddress == 0) return instructions;
+            byte[] il = pe.GetMethodBody(definition.RelativeVirtualAddress).GetILBytes();
             for (int i = 0; i < il.Length;)
             {
                 short value = il[i] == 0xFE ? (short)(0xFE00 | il[i + 1]) : il[i];
@@ -101,6 +122,12 @@ namespace Rill.Sph.Tests.Host
                 }
                 instructions.Add((op, token));
             }
+            return instructions;
+        }
+
+        IEnumerable<string> Scan(MethodDefinitionHandle method)
+        {
+            List<(OpCode op, int token)> instructions = Decode(method);
             for (int k = 0; k < instructions.Count; k++)
             {
                 var (op, token) = instructions[k];

@@ -2,87 +2,80 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
-using System.Linq;
-using System.Reflection;
+using System.Text;
 using NUnit.Framework;
 using Rill.Sph.Core;
-using YamlDotNet.RepresentationModel;
 
 namespace Rill.Sph.Tests.Host
 {
     /// <summary>
-    /// The preset assets every prefab and sample points at hold exactly the core's presets: each field of
-    /// FluidSettings (and of its method blocks) against the asset's key of the same name, as FluidSettingsAsset
-    /// serializes it (camelCase at the top, the blocks' own names inside; enums and bools as integers).
+    /// The preset assets every prefab and sample points at hold exactly the core's presets, written as Unity writes
+    /// FluidSettingsAsset: one line per row of FluidSettings.Table under its key, the method blocks' rows under their C#
+    /// names, enums and bools as integers. The body is generated from the table; a difference fails and prints the
+    /// expected text, and RILL_REGENERATE=1 writes it into the asset instead (the header, Unity's own fields, is kept).
     /// </summary>
     public class PresetAssetTests
     {
+        const string HeaderEnd = "  m_EditorClassIdentifier: \n";
+
         static IEnumerable<TestCaseData> Presets()
         {
             yield return new TestCaseData("Runtime/Settings/Water.asset", FluidSettings.Water()).SetName("WaterAssetIsFluidSettingsWater");
             yield return new TestCaseData("Runtime/Settings/Honey.asset", FluidSettings.Honey()).SetName("HoneyAssetIsFluidSettingsHoney");
         }
 
+        /// <summary>The asset's fields after Unity's own, as Unity serializes them.</summary>
+        public static string Body(FluidSettings preset)
+        {
+            var text = new StringBuilder();
+            foreach (Setting row in FluidSettings.Table.Rows)
+                if (row is BlockSetting block)
+                {
+                    text.Append($"  {row.Key}:\n");
+                    foreach (Setting inner in block.Table.Rows)
+                        text.Append($"    {inner.Name}: {Value(inner, block.Get(preset))}\n");
+                }
+                else text.Append($"  {row.Key}: {Value(row, preset)}\n");
+            return text.ToString();
+        }
+
+        static string Value(Setting row, object block) => row switch
+        {
+            NumberSetting n => n.Value(block).ToString("R", CultureInfo.InvariantCulture),
+            IntegerSetting i => i.Value(block).ToString(CultureInfo.InvariantCulture),
+            FlagSetting f => f.Value(block) ? "1" : "0",
+            ChoiceSetting c => c.Get(block).ToString(CultureInfo.InvariantCulture),
+            VectorSetting v => string.Format(CultureInfo.InvariantCulture, "{{x: {0:R}, y: {1:R}, z: {2:R}}}", v.Value(block).X, v.Value(block).Y, v.Value(block).Z),
+            _ => throw new AssertionException($"{row.GetType().Name}: teach the preset writer this kind of setting"),
+        };
+
         [TestCaseSource(nameof(Presets))]
         public void PresetAssetHoldsTheCorePreset(string asset, FluidSettings preset)
         {
+            string path = Path.Combine(PackageRoot.Path, asset), text = File.ReadAllText(path);
             var problems = new List<string>();
-            List<UnityYamlObject> objects = UnityYaml.Parse(asset, File.ReadAllText(Path.Combine(PackageRoot.Path, asset)), problems);
+            Assert.That(UnityYaml.Parse(asset, text, problems), Has.Count.EqualTo(1));
             Assert.That(problems, Is.Empty);
-            Assert.That(objects, Has.Count.EqualTo(1));
-            var differences = new List<string>();
-            Compare(objects[0].Body, preset, "", camelCase: true, differences);
-            Assert.That(differences, Is.Empty, asset);
+            int header = text.IndexOf(HeaderEnd, StringComparison.Ordinal);
+            Assert.That(header, Is.GreaterThan(0), $"{asset}: no m_EditorClassIdentifier line");
+            string held = text.Substring(header + HeaderEnd.Length), expected = Body(preset);
+            if (held != expected && Environment.GetEnvironmentVariable("RILL_REGENERATE") == "1")
+            {
+                File.WriteAllText(path, text.Substring(0, header + HeaderEnd.Length) + expected);
+                held = expected;
+            }
+            Assert.That(held, Is.EqualTo(expected), $"{asset} differs from the preset; its fields should read:\n{expected}");
         }
 
         [Test]
-        public void TheComparisonSeesAChangedValue()
+        public void TheBodyShowsEveryValue()
         {
-            string text = File.ReadAllText(Path.Combine(PackageRoot.Path, "Runtime/Settings/Water.asset")).Replace("WarmStart: 0.75", "WarmStart: 0.5");
-            var objects = UnityYaml.Parse("Water.asset", text, new List<string>());
-            var differences = new List<string>();
-            Compare(objects[0].Body, FluidSettings.Water(), "", camelCase: true, differences);
-            Assert.That(differences, Is.EqualTo(new[] { "dfsph.WarmStart: asset 0.5, preset 0.75" }));
-        }
-
-        static void Compare(YamlMappingNode node, object expected, string prefix, bool camelCase, List<string> differences)
-        {
-            foreach (FieldInfo f in expected.GetType().GetFields(BindingFlags.Instance | BindingFlags.Public))
-            {
-                string key = camelCase ? char.ToLowerInvariant(f.Name[0]) + f.Name.Substring(1) : f.Name;
-                object value = f.GetValue(expected);
-                if (!node.Children.TryGetValue(new YamlScalarNode(key), out YamlNode held))
-                {
-                    differences.Add($"{prefix}{key}: missing from the asset");
-                    continue;
-                }
-                switch (value)
-                {
-                    case System.Numerics.Vector3 v:
-                        var m = (YamlMappingNode)held;
-                        CompareNumber($"{prefix}{key}.x", m, "x", v.X, differences);
-                        CompareNumber($"{prefix}{key}.y", m, "y", v.Y, differences);
-                        CompareNumber($"{prefix}{key}.z", m, "z", v.Z, differences);
-                        break;
-                    case DfsphSettings _:
-                    case WcsphSettings _:
-                        Compare((YamlMappingNode)held, value, $"{prefix}{key}.", camelCase: false, differences);
-                        break;
-                    default:
-                        string text = ((YamlScalarNode)held).Value;
-                        double wanted = value is bool b ? (b ? 1 : 0) : Convert.ToDouble(value, CultureInfo.InvariantCulture);
-                        if ((float)double.Parse(text, CultureInfo.InvariantCulture) != (float)wanted)
-                            differences.Add($"{prefix}{key}: asset {text}, preset {(value is Enum ? $"{value} = {wanted}" : wanted.ToString(CultureInfo.InvariantCulture))}");
-                        break;
-                }
-            }
-        }
-
-        static void CompareNumber(string name, YamlMappingNode m, string key, float wanted, List<string> differences)
-        {
-            string text = UnityYaml.Scalar(m, key);
-            if (text == null || float.Parse(text, CultureInfo.InvariantCulture) != wanted)
-                differences.Add($"{name}: asset {text}, preset {wanted.ToString(CultureInfo.InvariantCulture)}");
+            FluidSettings honey = FluidSettings.Honey();
+            honey.Dfsph.WarmStart = 0.5f;
+            honey.Gravity.Z = 2;
+            string body = Body(honey);
+            Assert.That(body, Does.Contain("  viscosity: 10\n").And.Contain("    WarmStart: 0.5\n").And.Contain("  gravity: {x: 0, y: -9.81, z: 2}\n"));
+            Assert.That(body.Split('\n'), Has.Length.EqualTo(FluidSettings.Table.Rows.Count + DfsphSettings.Table.Rows.Count + WcsphSettings.Table.Rows.Count + 1));
         }
     }
 }
