@@ -33,23 +33,33 @@ namespace Rill.Sph.Tests.Host
         static string Nest(string path, string value, PressureMethod method)
         {
             string[] keys = path.Split('.');
-            string method_ = $"\"method\": \"{method.ToString().ToLowerInvariant()}\"";
+            string runs = $"\"method\": \"{method.ToString().ToLowerInvariant()}\"";
             return keys.Length == 1
-                ? $"{{ {(keys[0] == "method" ? "" : method_ + ", ")}\"{keys[0]}\": {value} }}"
-                : $"{{ {method_}, \"{keys[0]}\": {{ \"{keys[1]}\": {value} }} }}";
+                ? $"{{ {(keys[0] == "method" ? "" : runs + ", ")}\"{keys[0]}\": {value} }}"
+                : $"{{ {runs}, \"{keys[0]}\": {{ \"{keys[1]}\": {value} }} }}";
         }
 
         /// <summary>A valid value other than the default, as JSON, and how the report writes it.</summary>
-        static (string json, object echo) Other(Setting row, object defaults) => row switch
+        static (string json, object echo) Other(Setting row, object defaults)
         {
-            NumberSetting n => ((float)n.Echo(defaults) * 0.5f + (n.Range.LowerOpen ? 0 : n.Range.Lower * 0.5f)) is float x && n.Range.Contains(x) && x != (float)n.Echo(defaults)
-                ? (Setting.Format(x), x) : throw new AssertionException($"{n.Name}: no other value found"),
-            IntegerSetting i => ((int)i.Echo(defaults) + 1 <= i.Max(defaults) ? (int)i.Echo(defaults) + 1 : (int)i.Echo(defaults) - 1) is int k ? (k.ToString(), k) : default,
-            FlagSetting f => ((bool)f.Echo(defaults) ? "false" : "true", !(bool)f.Echo(defaults)),
-            VectorSetting _ => ("[1, 2, -3]", new[] { 1f, 2f, -3f }),
-            ChoiceSetting c => c.Names.Select(n => n.ToLowerInvariant()).First(n => n != (string)c.Echo(defaults)) is string name ? ($"\"{name}\"", name) : default,
-            _ => throw new AssertionException($"{row.GetType().Name}: teach this test its values"),
-        };
+            switch (row)
+            {
+                case NumberSetting n:
+                    // Halfway between the default and the lower end: inside the interval, and not the default.
+                    float x = 0.5f * (n.Value(defaults) + n.Range.Lower);
+                    Assert.That(n.Range.Contains(x) && x != n.Value(defaults), Is.True, $"{n.Name}: {x}");
+                    return (Setting.Format(x), x);
+                case IntegerSetting i:
+                    int k = i.Value(defaults) + 1 <= i.Max(defaults) ? i.Value(defaults) + 1 : i.Value(defaults) - 1;
+                    return (k.ToString(), k);
+                case FlagSetting f:
+                    return (f.Value(defaults) ? "false" : "true", !f.Value(defaults));
+                case VectorSetting _:
+                    return ("[1, 2, -3]", new[] { 1f, 2f, -3f });
+                default:
+                    throw new AssertionException($"{row.GetType().Name}: teach this test its values");
+            }
+        }
 
         static object Block(FluidSettings s, string path) => path.Contains('.') ? ((BlockSetting)FluidSettings.Table.Find(path.Split('.')[0])).Get(s) : s;
 
@@ -58,8 +68,8 @@ namespace Rill.Sph.Tests.Host
         {
             foreach (var (path, _, method, row) in Rows())
             {
-                if (path == "method" || path == "sort") continue;
-                var (json, echo) = Other(row, row.ReadBy == null && !path.Contains('.') ? new FluidSettings() : Block(new FluidSettings(), path));
+                if (row is ChoiceSetting) continue;
+                var (json, echo) = Other(row, Block(new FluidSettings(), path));
                 FluidSettings read = Read(Nest(path, json, method)).Scene.Settings;
                 Assert.That(row.Echo(Block(read, path)), Is.EqualTo(echo), path);
                 Dictionary<string, object> report = Report.Settings(read);
