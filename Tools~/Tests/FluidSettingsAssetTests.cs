@@ -39,7 +39,9 @@ namespace Rill.Sph.Tests.Host
             using var context = new MetadataLoadContext(new PathAssemblyResolver(paths));
             Type asset = context.LoadFromAssemblyPath(Assembly).GetType(Asset, true);
             var fields = asset.GetFields(BindingFlags.Public | BindingFlags.Instance).Select(f => $"{f.Name}: {f.FieldType.FullName}").ToList();
-            Assert.That(fields, Is.EqualTo(FluidSettings.Table.Rows.Select(r => $"{r.Key}: {TypeOf(r)}").ToList()));
+            var rows = FluidSettings.Table.Rows.Select(r => $"{r.Key}: {TypeOf(r)}").ToList();
+            Assert.That(fields, Is.EqualTo(rows),
+                $"rows the asset lacks: {string.Join(", ", rows.Except(fields))}; fields no row declares: {string.Join(", ", fields.Except(rows))} (or the order differs)");
         }
 
         static IEnumerable<string> Core(string op) => FluidSettings.Table.Rows.Select(r => $"{op} Rill.Sph.Core.FluidSettings::{r.Name}");

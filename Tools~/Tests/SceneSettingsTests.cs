@@ -45,8 +45,9 @@ namespace Rill.Sph.Tests.Host
             switch (row)
             {
                 case NumberSetting n:
-                    // Halfway between the default and the lower end: inside the interval, and not the default.
-                    float x = 0.5f * (n.Value(defaults) + n.Range.Lower);
+                    // Halfway between the default and the lower end, or above a default at the lower end: inside, and not the default.
+                    float d = n.Value(defaults);
+                    float x = d > n.Range.Lower ? 0.5f * (d + n.Range.Lower) : n.Range.Bounded ? 0.5f * (d + n.Range.Upper) : d + 1;
                     Assert.That(n.Range.Contains(x) && x != n.Value(defaults), Is.True, $"{n.Name}: {x}");
                     return (Setting.Format(x), x);
                 case IntegerSetting i:
