@@ -44,6 +44,19 @@ namespace Rill.Sph.Tests.Host
                 $"rows the asset lacks: {string.Join(", ", rows.Except(fields))}; fields no row declares: {string.Join(", ", fields.Except(rows))} (or the order differs)");
         }
 
+        /// <summary>FluidSimulator calls Matches each frame; the core comparisons it makes allocate nothing once warm.</summary>
+        [Test]
+        public void ComparingSettingsAllocatesNothing()
+        {
+            FluidSettings a = FluidSettings.Water(), b = FluidSettings.Water();
+            bool same = a.SameAs(b) && a.Dfsph.SameAs(b.Dfsph) && a.Wcsph.SameAs(b.Wcsph);
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < 100; i++)
+                same &= a.SameAs(b) && a.Dfsph.SameAs(b.Dfsph) && a.Wcsph.SameAs(b.Wcsph);
+            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.Zero, "bytes allocated by 100 comparisons");
+            Assert.That(same, Is.True);
+        }
+
         static IEnumerable<string> Core(string op) => FluidSettings.Table.Rows.Select(r => $"{op} Rill.Sph.Core.FluidSettings::{r.Name}");
         static IEnumerable<string> Own(string op) => FluidSettings.Table.Rows.Select(r => $"{op} {Asset}::{r.Key}");
 
