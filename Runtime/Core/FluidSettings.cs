@@ -58,7 +58,7 @@ namespace Rill.Sph.Core
             Setting.Number(nameof(Restitution), (FluidSettings s) => ref s.Restitution, Interval.Closed(0f, 1f),
                 "Share of its normal speed a particle keeps when it bounces off a wall."),
             Setting.Vector(nameof(Gravity), (FluidSettings s) => ref s.Gravity,
-                "Acceleration of gravity (m/s²); the Unity asset gives it in world space.", unit: "m/s²"),
+                "Acceleration of gravity (m/s²); the Unity asset gives it in world space."),
             Setting.Choice<FluidSettings, NeighbourSort>(nameof(Sort), s => (int)s.Sort, (s, v) => s.Sort = (NeighbourSort)v,
                 "How particles are put into cell order each substep: counting (stable: ties kept in particle order) or bitonic (the same " +
                 "order, slower); both give the same neighbour sets and repeat bit for bit."),

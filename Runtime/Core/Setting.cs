@@ -64,7 +64,7 @@ namespace Rill.Sph.Core
             => new NumberSetting(name, block => ref field((T)block), range, doc, unit, note, rule);
 
         public static IntegerSetting Integer<T>(string name, FieldRef<T, int> field, int min, int max, string doc)
-            => new IntegerSetting(name, block => ref field((T)block), min, block => max, max.ToString(CultureInfo.InvariantCulture), doc);
+            => new IntegerSetting(name, block => ref field((T)block), min, block => max, null, doc);
 
         /// <summary>An integer from min up to another integer setting of the same block.</summary>
         public static IntegerSetting Integer<T>(string name, FieldRef<T, int> field, int min, Func<T, int> max, string maxName, string doc)
@@ -73,8 +73,8 @@ namespace Rill.Sph.Core
         public static FlagSetting Flag<T>(string name, FieldRef<T, bool> field, string doc)
             => new FlagSetting(name, block => ref field((T)block), doc);
 
-        public static VectorSetting Vector<T>(string name, FieldRef<T, System.Numerics.Vector3> field, string doc, string unit = null)
-            => new VectorSetting(name, block => ref field((T)block), doc, unit);
+        public static VectorSetting Vector<T>(string name, FieldRef<T, System.Numerics.Vector3> field, string doc)
+            => new VectorSetting(name, block => ref field((T)block), doc);
 
         public static ChoiceSetting Choice<T, TEnum>(string name, Func<T, int> get, Action<T, int> set, string doc) where TEnum : Enum
             => new ChoiceSetting(name, typeof(TEnum), block => get((T)block), (block, value) => set((T)block, value), doc);

@@ -47,43 +47,41 @@ namespace Rill.Sph.Core
         public override object Echo(object block) => field(block);
     }
 
-    /// <summary>An int from Min up to a bound that is fixed or another integer setting.</summary>
+    /// <summary>An int from Min up to a bound that is fixed or another integer setting of the block.</summary>
     public sealed class IntegerSetting : Setting
     {
         readonly FieldRef<object, int> field;
         readonly Func<object, int> max;
 
-        internal IntegerSetting(string name, FieldRef<object, int> field, int min, Func<object, int> max, string maxName, string doc)
+        internal IntegerSetting(string name, FieldRef<object, int> field, int min, Func<object, int> max, string maxSetting, string doc)
             : base(name, doc, null)
         {
             this.field = field;
             this.max = max;
             Min = min;
-            MaxName = maxName;
+            MaxSetting = maxSetting;
         }
 
         public int Min { get; }
 
-        /// <summary>The upper bound as written: a number, or the name of the setting that bounds it.</summary>
-        public string MaxName { get; }
+        /// <summary>The setting whose value bounds this one (MaxIterations), or null for a fixed bound.</summary>
+        public string MaxSetting { get; }
 
         /// <summary>The upper bound in this block.</summary>
         public int Max(object block) => max(block);
 
-        bool BoundByASetting => !int.TryParse(MaxName, NumberStyles.Integer, CultureInfo.InvariantCulture, out _);
-
         public ref int Value(object block) => ref field(block);
 
-        public override string Allowed => BoundByASetting
-            ? $"[{Min}, {char.ToLowerInvariant(MaxName[0]) + MaxName.Substring(1)}]"
-            : $"[{Min}, {MaxName}]";
+        public override string Allowed => MaxSetting != null
+            ? $"[{Min}, {char.ToLowerInvariant(MaxSetting[0]) + MaxSetting.Substring(1)}]"
+            : $"[{Min}, {max(null)}]";
 
         public override void Check(object block, string parameter, List<SettingsProblem> problems)
         {
             int x = field(block), upper = max(block);
             if (x < Min || x > upper)
                 problems.Add(new SettingsProblem(parameter, x.ToString(CultureInfo.InvariantCulture),
-                    BoundByASetting ? $"an integer in [{Min}, {MaxName} = {upper}]" : $"an integer in [{Min}, {upper}]"));
+                    MaxSetting != null ? $"an integer in [{Min}, {MaxSetting} = {upper}]" : $"an integer in [{Min}, {upper}]"));
         }
 
         public override bool Same(object a, object b) => field(a) == field(b);
@@ -112,13 +110,7 @@ namespace Rill.Sph.Core
     {
         readonly FieldRef<object, Vector3> field;
 
-        internal VectorSetting(string name, FieldRef<object, Vector3> field, string doc, string unit) : base(name, doc, null)
-        {
-            this.field = field;
-            Unit = unit;
-        }
-
-        public string Unit { get; }
+        internal VectorSetting(string name, FieldRef<object, Vector3> field, string doc) : base(name, doc, null) => this.field = field;
 
         public ref Vector3 Value(object block) => ref field(block);
 
