@@ -12,9 +12,9 @@ namespace Rill.Sph.Core
     {
         public float MaxDensityError = 5e-4f;
         public float MaxDivergenceError = 1e-3f;
+        public int MaxIterations = 100;
         public int MinDensityIterations = 2;
         public int MinDivergenceIterations = 1;
-        public int MaxIterations = 100;
         public bool DivergenceSolve = true;
         public float WarmStart = 0.75f;
         public float DivergenceWarmStart = 0.5f;
@@ -28,12 +28,12 @@ namespace Rill.Sph.Core
                 "and |ρ*/ρ0 − 1| where a particle carries pressure (methods.md, \"Dfsph\")."),
             Setting.Number(nameof(MaxDivergenceError), (DfsphSettings s) => ref s.MaxDivergenceError, Interval.Closed(1e-6f, 1f),
                 "The divergence-free solve stops when dt times the mean compression rate is at most this."),
+            Setting.Integer(nameof(MaxIterations), (DfsphSettings s) => ref s.MaxIterations, 1, MaxIterationLimit,
+                "Most iterations of either solve in one substep."),
             Setting.Integer(nameof(MinDensityIterations), (DfsphSettings s) => ref s.MinDensityIterations, 0, s => s.MaxIterations, nameof(MaxIterations),
                 "Fewest iterations of the constant-density solve, however small the error."),
             Setting.Integer(nameof(MinDivergenceIterations), (DfsphSettings s) => ref s.MinDivergenceIterations, 0, s => s.MaxIterations, nameof(MaxIterations),
                 "Fewest iterations of the divergence-free solve."),
-            Setting.Integer(nameof(MaxIterations), (DfsphSettings s) => ref s.MaxIterations, 1, MaxIterationLimit,
-                "Most iterations of either solve in one substep."),
             Setting.Flag(nameof(DivergenceSolve), (DfsphSettings s) => ref s.DivergenceSolve,
                 "Run the divergence-free solve (Bender & Koschier 2017, sec. 4.2); off saves work and costs stability."),
             Setting.Number(nameof(WarmStart), (DfsphSettings s) => ref s.WarmStart, Interval.Closed(0f, 1f),
