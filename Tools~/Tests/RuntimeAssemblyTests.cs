@@ -23,9 +23,9 @@ namespace Rill.Sph.Tests.Host
         static readonly string[] EnteredByUnity = { "Rill.Sph", "Rill.Sph.Universal", "Rill.Sph.Universal17", "Rill.Sph.Universal17.3", "Rill.Sph.Universal17.3.Compatibility" };
         const string EditorAssembly = "Rill.Sph.Editor";
 
-        // Left in the runtime though no game code names them, each with why. DrawArgs: the C# side of Frame.compute's
-        // DrawArgs, which MirrorTests holds to the shader; the Unity layer allocates it as Unity's IndirectDrawIndexedArgs.
-        static readonly string[] Unnamed = { "Rill.Sph.Core: Rill.Sph.Core.DrawArgs" };
+        // Left in the runtime though no game code names them, each with why (none now: Core's DrawArgs, which MirrorTests
+        // holds to Frame.compute's, is what the CPU port of WriteDrawArguments writes).
+        static readonly string[] Unnamed = { };
 
         static string Dll(string folder, string assembly) => Path.Combine(Root, ".build", "bin", folder, "release", assembly + ".dll");
 
@@ -41,6 +41,8 @@ namespace Rill.Sph.Tests.Host
             foreach (string assembly in new[] { "Rill.Sph", "Rill.Sph.Universal" })
                 roots.AddRange(reach.DerivedFromOutside(assembly, scope => scope.StartsWith("Unity")).Select(t => (assembly, t)));
             roots.AddRange(reach.TypesOf(EditorAssembly).Select(t => (EditorAssembly, t)));
+            // The CPU compute device and its kernel ports, until BurstSolver runs FluidSolver on it (issue 19 item 5).
+            roots.Add(("Rill.Sph", "Rill.Sph.BurstComputeDevice"));
             Assert.That(roots, Does.Contain(("Rill.Sph", "Rill.Sph.FluidSimulator")), "the simulator component is where a game enters");
 
             HashSet<(string, string)> reached = reach.From(roots);

@@ -13,6 +13,16 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        public float4(float3 xyz, float w)
+        {
+            x = xyz.x;
+            y = xyz.y;
+            z = xyz.z;
+            this.w = w;
+        }
+
+        public static implicit operator float4(float v) => new float4(v, v, v, v);
+
         /// <summary>The swizzle: a copy of the first three components.</summary>
         public float3 xyz => new float3(x, y, z);
 

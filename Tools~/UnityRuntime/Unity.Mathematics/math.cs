@@ -11,6 +11,29 @@ namespace Unity.Mathematics
         public static int2 int2(int x, int y) => new int2(x, y);
         public static int3 int3(int x, int y, int z) => new int3(x, y, z);
 
+        public static uint4 uint4(uint x, uint y, uint z, uint w) => new uint4(x, y, z, w);
+
+        public static float asfloat(uint x) => System.BitConverter.Int32BitsToSingle(unchecked((int)x));
+        public static uint asuint(float x) => unchecked((uint)System.BitConverter.SingleToInt32Bits(x));
+
+        public static uint min(uint x, uint y) => x < y ? x : y;
+        public static uint max(uint x, uint y) => x > y ? x : y;
+        public static int min(int x, int y) => x < y ? x : y;
+        public static int max(int x, int y) => x > y ? x : y;
+        public static float3 min(float3 x, float3 y) => new float3(min(x.x, y.x), min(x.y, y.y), min(x.z, y.z));
+        public static float3 max(float3 x, float3 y) => new float3(max(x.x, y.x), max(x.y, y.y), max(x.z, y.z));
+        public static float abs(float x) => System.Math.Abs(x);
+        public static float length(float3 x) => sqrt(dot(x, x));
+
+        /// <summary>Trailing zero bits; 32 for 0 (HLSL's firstbitlow gives 0xFFFFFFFF there).</summary>
+        public static int tzcnt(uint x)
+        {
+            if (x == 0) return 32;
+            int n = 0;
+            while ((x & 1) == 0) { x >>= 1; n++; }
+            return n;
+        }
+
         public static float min(float x, float y) => float.IsNaN(y) || x < y ? x : y;
         public static float max(float x, float y) => float.IsNaN(y) || x > y ? x : y;
 

@@ -11,7 +11,7 @@ namespace Unity.Jobs
     {
         static readonly ConcurrentDictionary<Type, JobFields> known = new ConcurrentDictionary<Type, JobFields>();
 
-        readonly List<(FieldInfo field, JobAccess access)> containers = new List<(FieldInfo, JobAccess)>();
+        readonly List<(FieldInfo field, JobAccess access, bool anyIndex)> containers = new List<(FieldInfo, JobAccess, bool)>();
 
         public static JobFields Of(Type job) => known.GetOrAdd(job, t => new JobFields(t));
 
@@ -24,7 +24,7 @@ namespace Unity.Jobs
                     JobAccess access = field.IsDefined(typeof(ReadOnlyAttribute)) ? JobAccess.ReadOnly
                         : field.IsDefined(typeof(WriteOnlyAttribute)) ? JobAccess.WriteOnly
                         : JobAccess.ReadWrite;
-                    containers.Add((field, access));
+                    containers.Add((field, access, field.IsDefined(typeof(NativeDisableParallelForRestrictionAttribute))));
                 }
                 else
                 {
@@ -46,17 +46,17 @@ namespace Unity.Jobs
 
         public IEnumerable<(string name, IJobContainer container, bool writes)> Containers(object job)
         {
-            foreach (var (field, access) in containers)
+            foreach (var (field, access, _) in containers)
                 yield return (field.Name, (IJobContainer)field.GetValue(job), access != JobAccess.ReadOnly);
         }
 
         /// <summary>The boxed job with each container replaced by a copy that may write indices [min, max] only.</summary>
         public object ForJob(string jobName, object job, int min, int max)
         {
-            foreach (var (field, access) in containers)
+            foreach (var (field, access, anyIndex) in containers)
             {
                 var container = (IJobContainer)field.GetValue(job);
-                bool restricted = access != JobAccess.ReadOnly;
+                bool restricted = access != JobAccess.ReadOnly && !anyIndex;
                 int last = Math.Min(max, container.Length - 1);
                 field.SetValue(job, container.ForJob(jobName, access, restricted ? min : 0, restricted ? last : container.Length - 1));
             }

@@ -1,6 +1,7 @@
 // https://docs.unity3d.com/2022.3/Documentation/ScriptReference/Unity.Collections.NativeArray_1.html
 using System;
 using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
 
 namespace Unity.Collections
 {
@@ -12,7 +13,8 @@ namespace Unity.Collections
     /// </summary>
     public struct NativeArray<T> : IDisposable, IJobContainer where T : struct
     {
-        T[] items;
+        Allocation items;
+        int length;
         ContainerSafety safety;
         JobAccess access;
         string job;
@@ -28,7 +30,8 @@ namespace Unity.Collections
                 throw new InvalidOperationException($"{typeof(T)} used in NativeArray<{typeof(T)}> must be unmanaged (contain no managed types).");
             // Managed arrays start zeroed, so UninitializedMemory reads zeros here, where Unity gives
             // whatever the memory held: code that relies on either is wrong in Unity.
-            items = new T[length];
+            items = new Allocation((long)length * ElementSize);
+            this.length = length;
             safety = new ContainerSafety(typeof(NativeArray<T>).ToString(), allocator);
             access = JobAccess.MainThread;
             job = null;
@@ -36,12 +39,46 @@ namespace Unity.Collections
             maxIndex = length - 1;
         }
 
-        public int Length => items?.Length ?? 0;
+        public int Length => items == null ? 0 : length;
 
         public bool IsCreated => items != null;
 
+        static readonly int ElementSize = MemoryMarshal.AsBytes(new Span<T>(new T[1])).Length;
+
+        // NativeArray_1.Reinterpret.html: a view of the same memory as U, which must tile it exactly.
+        public NativeArray<U> Reinterpret<U>(int expectedTypeSize) where U : struct
+        {
+            if (expectedTypeSize != ElementSize)
+                throw new InvalidOperationException($"Type {typeof(T)} was expected to be {expectedTypeSize} but is {ElementSize} bytes");
+            long bytes = (long)Length * ElementSize;
+            int size = NativeArray<U>.ElementSize;
+            if (bytes % size != 0)
+                throw new InvalidOperationException($"Types {typeof(T)} ({ElementSize} bytes) and {typeof(U)} ({size} bytes) cannot be aliased: {Length} elements of {typeof(T)} are not a whole number of {typeof(U)}.");
+            return new NativeArray<U>(items, (int)(bytes / size), safety, access, job);
+        }
+
+        NativeArray(Allocation items, int length, ContainerSafety safety, JobAccess access, string job)
+        {
+            this.items = items;
+            this.length = length;
+            this.safety = safety;
+            this.access = access;
+            this.job = job;
+            minIndex = 0;
+            maxIndex = length - 1;
+        }
+
+        internal unsafe void* Address => (void*)items.Address;
+
         // NativeArray_1.Copy.html: (src, srcIndex, dst, dstIndex, length) into a managed array.
         public static void Copy(NativeArray<T> src, int srcIndex, T[] dst, int dstIndex, int length)
+        {
+            for (int i = 0; i < length; i++)
+                dst[dstIndex + i] = src[srcIndex + i];
+        }
+
+        // NativeArray_1.Copy.html: (src, srcIndex, dst, dstIndex, length) from a managed array.
+        public static void Copy(T[] src, int srcIndex, NativeArray<T> dst, int dstIndex, int length)
         {
             for (int i = 0; i < length; i++)
                 dst[dstIndex + i] = src[srcIndex + i];
@@ -52,12 +89,12 @@ namespace Unity.Collections
             get
             {
                 Check(index, write: false);
-                return items[index];
+                return MemoryMarshal.Cast<byte, T>(items.Bytes)[index];
             }
             set
             {
                 Check(index, write: true);
-                items[index] = value;
+                MemoryMarshal.Cast<byte, T>(items.Bytes)[index] = value;
             }
         }
 
@@ -74,6 +111,7 @@ namespace Unity.Collections
             if (access != JobAccess.MainThread)
                 throw new InvalidOperationException($"The {safety.Name} cannot be disposed inside the job {job}.");
             safety.Dispose();
+            items.Free();
             items = null;
         }
 
@@ -114,5 +152,23 @@ namespace Unity.Collections
                     throw new InvalidOperationException($"The {safety.Name} has been declared as [WriteOnly] in the job {job}, but you are reading from it.");
             }
         }
+    }
+
+    /// <summary>Zeroed bytes pinned from allocation to Dispose, shared by an array and its Reinterpret views.</summary>
+    sealed class Allocation
+    {
+        readonly byte[] bytes;
+        GCHandle pin;
+
+        public Allocation(long size)
+        {
+            bytes = new byte[size];
+            pin = GCHandle.Alloc(bytes, GCHandleType.Pinned);
+        }
+
+        public Span<byte> Bytes => bytes;
+        public IntPtr Address => pin.AddrOfPinnedObject();
+
+        public void Free() => pin.Free();
     }
 }

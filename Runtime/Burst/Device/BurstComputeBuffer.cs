@@ -1,0 +1,101 @@
+using System;
+using System.Runtime.InteropServices;
+using Rill.Sph.Core;
+using Unity.Collections;
+
+namespace Rill.Sph
+{
+    /// <summary>A buffer of BurstComputeDevice: zeroed bytes that each kernel sees as its own element type.</summary>
+    sealed class BurstComputeBuffer : IComputeBuffer
+    {
+        readonly BurstComputeDevice device;
+        NativeArray<byte> bytes;
+
+        public BurstComputeBuffer(BurstComputeDevice device, ComputeBufferKind kind, int count, int stride)
+        {
+            this.device = device;
+            Kind = kind;
+            Count = count;
+            Stride = stride;
+            bytes = new NativeArray<byte>(count * stride, Allocator.Persistent);
+        }
+
+        public ComputeBufferKind Kind { get; }
+        public int Count { get; }
+        public int Stride { get; }
+
+        /// <summary>The bytes, for a dispatch to reinterpret; throws once disposed.</summary>
+        internal NativeArray<byte> Bytes
+        {
+            get
+            {
+                if (!bytes.IsCreated) throw new ObjectDisposedException($"a {Kind} buffer of {Count} x {Stride} bytes");
+                return bytes;
+            }
+        }
+
+        public void SetData<T>(T[] data) where T : unmanaged
+        {
+            NativeArray<T> view = View<T>(data.Length, 0);
+            device.Finish();
+            NativeArray<T>.Copy(data, 0, view, 0, data.Length);
+        }
+
+        public void GetData<T>(T[] data) where T : unmanaged => GetData(data, 0);
+
+        public void GetData<T>(T[] data, int first) where T : unmanaged
+        {
+            NativeArray<T> view = View<T>(data.Length, first);
+            device.Finish();
+            NativeArray<T>.Copy(view, first, data, 0, data.Length);
+        }
+
+        public IComputeReadback RequestRead(int count, int first)
+        {
+            if (count <= 0 || first < 0 || (long)(first + count) * Stride > Bytes.Length)
+                throw new ArgumentOutOfRangeException(nameof(count), $"elements [{first}, {first + count}) of a buffer of {Count}");
+            device.Finish();
+            var copy = new byte[count * Stride];
+            NativeArray<byte>.Copy(Bytes, first * Stride, copy, 0, copy.Length);
+            return new BurstReadback(copy);
+        }
+
+        NativeArray<T> View<T>(int length, int first) where T : unmanaged
+        {
+            int size = BurstBinding.SizeOf(typeof(T));
+            if (Bytes.Length % size != 0)
+                throw new ArgumentException($"{typeof(T).Name} ({size} bytes) does not tile a buffer of {Count} x {Stride} bytes");
+            NativeArray<T> view = Bytes.Reinterpret<T>(1);
+            if (first < 0 || length < 0 || first + length > view.Length)
+                throw new ArgumentOutOfRangeException(nameof(length), $"{typeof(T).Name} elements [{first}, {first + length}) of a buffer holding {view.Length}");
+            return view;
+        }
+
+        public void Dispose()
+        {
+            if (!bytes.IsCreated) return;
+            device.Finish();
+            bytes.Dispose();
+            bytes = default;
+        }
+    }
+
+    /// <summary>A readback of the CPU device: the copy is made when it is asked for, after the work before it.</summary>
+    sealed class BurstReadback : IComputeReadback
+    {
+        readonly byte[] bytes;
+
+        public BurstReadback(byte[] bytes) => this.bytes = bytes;
+
+        public bool Done => true;
+        public bool HasError => false;
+
+        public void GetData<T>(T[] data) where T : unmanaged
+        {
+            int size = BurstBinding.SizeOf(typeof(T));
+            if ((long)data.Length * size > bytes.Length)
+                throw new ArgumentException($"{data.Length} x {typeof(T).Name} is more than the {bytes.Length} bytes read");
+            MemoryMarshal.Cast<byte, T>(bytes).Slice(0, data.Length).CopyTo(data);
+        }
+    }
+}
