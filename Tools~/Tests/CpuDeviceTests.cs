@@ -19,46 +19,19 @@ namespace Rill.Sph.Tests.Host
         {
             "ColliderForces.FinishColliderImpulses",
             "ColliderForces.SumColliderImpulses",
-            "CountingSort.CountCells",
-            "CountingSort.CountCellsDraining",
-            "CountingSort.ListCellMembers",
-            "CountingSort.ScanBlockSums",
-            "CountingSort.ScatterParticles",
-            "CountingSort.SumBlockSums",
-            "CountingSort.WriteCellStarts",
             "Density.ComputeDensity",
-            "Dfsph.ApplyDensityPressure",
-            "Dfsph.ApplyDivergencePressure",
-            "Dfsph.BeginDensitySolve",
-            "Dfsph.BeginDivergenceSolve",
-            "Dfsph.ComputeDensityAndFactor",
-            "Dfsph.ComputeDensityResidual",
-            "Dfsph.ComputeDivergenceResidual",
-            "Dfsph.FinishDensityIteration",
-            "Dfsph.FinishDivergenceIteration",
-            "Dfsph.PredictVelocity",
             "Emitters.EmitParticles",
             "Emitters.PlanEmission",
             "Forces.AddPressureForces",
-            "Integrate.Advect",
-            "Integrate.Integrate",
-            "Integrate.IntegrateAdaptive",
-            "Integrate.MoveColliders",
-            "Integrate.MoveCollidersAdaptive",
             "NeighbourGrid.ComputeCellKeys",
             "NeighbourGrid.ComputeCellKeysDraining",
             "NeighbourGrid.FindCellStarts",
             "NeighbourGrid.ReorderParticles",
             "NeighbourGrid.SortPairs",
-            "NeighbourList.ListNeighbours",
             "NeighbourStats.CountListedNeighbours",
             "NeighbourStats.CountNeighbours",
             "Statistics.FinishStatistics",
             "Statistics.ReduceStatistics",
-            "TimeStep.ChooseTimeStep",
-            "TimeStep.ReduceMotion",
-            "Viscosity.AddLaplacianViscosity",
-            "Viscosity.AddViscosity",
             "Wcsph.AddPressureForces",
             "Wcsph.ComputeDensity",
         };
@@ -126,6 +99,9 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
+        // Every output within 1e-5 of its buffer's largest magnitude, but the density solve's corrections: they are
+        // rho / rho0 + dt rate - 1, about 1e-3 where the lattice is nearly at rest, so the last bits of rho and of the
+        // rate (the same operations in the same order; lavapipe may fuse multiply-adds) come out a thousand times larger.
         [Test]
         public void EachPortedKernelMatchesVulkanOnTheSameInputs()
         {
@@ -142,7 +118,48 @@ namespace Rill.Sph.Tests.Host
             TestContext.Progress.WriteLine($"not ported, run on Vulkan only: {string.Join(", ", lockstep.Unported)}");
             Assert.That(lockstep.Differences, Is.Not.Empty);
             foreach (var (kernel, d) in lockstep.Differences)
-                Assert.That(d.Largest, Is.LessThanOrEqualTo(1e-5), $"{kernel}: {d.Where}");
+                Assert.That(d.Largest, Is.LessThanOrEqualTo(kernel == "Dfsph.ComputeDensityResidual" ? 1e-4 : 1e-5), $"{kernel}: {d.Where}");
+        }
+    
+        // One substep and several: every particle's state on the CPU device within 1e-5 of Vulkan's, each quantity
+        // relative to its largest magnitude in the scene (positions to the box). The pressure is the sum of a solve's
+        // corrections, which carry the amplified rounding of EachPortedKernelMatchesVulkanOnTheSameInputs into the next
+        // substeps' warm starts: 1e-5 after one substep, 1e-4 after several.
+        [TestCase(1, 1e-5)]
+        [TestCase(6, 1e-4)]
+        public void TheSolverOnTheCpuMatchesVulkan(int substeps, double pressureTolerance)
+        {
+            FluidScene scene = Tank();
+            using var cpu = new BurstComputeDevice();
+            using var onCpu = new FluidSolver(cpu, scene);
+            using var onGpu = new FluidSolver(Gpu.Device, scene);
+            onCpu.Step(substeps);
+            onGpu.Step(substeps);
+            ParticleState c = onCpu.ReadState(), g = onGpu.ReadState();
+            Assert.That(c.Ids, Is.EqualTo(g.Ids));
+            Assert.That(onCpu.SimulatedTime, Is.EqualTo(onGpu.SimulatedTime).Within(1e-5 * onGpu.SimulatedTime));
+            Assert.That(onCpu.LastIterations.Density, Is.EqualTo(onGpu.LastIterations.Density), "density iterations");
+            Assert.That(onCpu.LastIterations.Divergence, Is.EqualTo(onGpu.LastIterations.Divergence), "divergence iterations");
+            double box = scene.Container.Size.Length();
+            double position = Largest(g.Positions, c.Positions, (a, b) => new System.Numerics.Vector3(a.X - b.X, a.Y - b.Y, a.Z - b.Z).Length()) / box;
+            double speed = g.Velocities.Max(v => new System.Numerics.Vector3(v.X, v.Y, v.Z).Length());
+            double velocity = Largest(g.Velocities, c.Velocities, (a, b) => new System.Numerics.Vector3(a.X - b.X, a.Y - b.Y, a.Z - b.Z).Length()) / speed;
+            double density = Largest(g.Densities, c.Densities, (a, b) => Math.Abs(a - b)) / g.Densities.Max();
+            double pressure = Largest(g.Pressures, c.Pressures, (a, b) => Math.Abs(a - b)) / Math.Max(g.Pressures.Max(Math.Abs), 1e-30);
+            TestContext.Progress.WriteLine($"{substeps} substeps, {c.Count} particles, CPU against Vulkan: position {position:0.##e+0} of the box, velocity {velocity:0.##e+0} of {speed:0.###} m/s, density {density:0.##e+0}, pressure {pressure:0.##e+0}");
+            Assert.That(speed, Is.GreaterThan(0.1), "the scene moves");
+            Assert.That(position, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(velocity, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(density, Is.LessThanOrEqualTo(1e-5));
+            Assert.That(pressure, Is.LessThanOrEqualTo(pressureTolerance));
+        }
+
+        static double Largest<T>(T[] a, T[] b, Func<T, T, double> difference)
+        {
+            double largest = 0;
+            for (int i = 0; i < a.Length; i++)
+                largest = Math.Max(largest, difference(a[i], b[i]));
+            return largest;
         }
     }
 }

@@ -18,8 +18,12 @@ namespace Rill.Sph.Tests.Host
         public readonly Dictionary<string, KernelDifference> Differences = new Dictionary<string, KernelDifference>();
         /// <summary>Kernels dispatched that the CPU device has no port of.</summary>
         public readonly SortedSet<string> Unported = new SortedSet<string>();
-        /// <summary>Buffers whose content follows the order of atomics ("Shader.Kernel.Buffer" -> how to compare it instead).</summary>
-        public readonly Dictionary<string, Func<uint[], uint[], Pair, double>> AtomicOrder = new Dictionary<string, Func<uint[], uint[], Pair, double>>();
+        /// <summary>
+        /// The buffers whose words follow the order of atomics: a particle's arrival rank in its cell
+        /// (CountingSort.compute). They are compared as sets of (cell, rank) pairs, which any order of arrival
+        /// leaves the same; the sorted order after them is compared word by word.
+        /// </summary>
+        static readonly HashSet<string> ArrivalOrder = new HashSet<string> { "CountingSort.CountCells.ArrivalRanks", "CountingSort.CountCellsDraining.ArrivalRanks" };
 
         public LockstepDevice(IComputeDevice gpu, IComputeDevice cpu)
         {
@@ -156,11 +160,12 @@ namespace Rill.Sph.Tests.Host
                 foreach (var (buffer, pair) in bound)
                 {
                     uint[] g = pair.Words(fromGpu: true), c = pair.Words(fromGpu: false);
-                    double d = owner.AtomicOrder.TryGetValue($"{name}.{buffer}", out var compare) ? compare(g, c, pair) : Compare(g, c);
+                    int at = 0;
+                    double d = ArrivalOrder.Contains($"{name}.{buffer}") ? SameRanksPerCell(bound["SortKeys"], g, c) : Compare(g, c, out at);
                     if (d > difference.Largest)
                     {
                         difference.Largest = d;
-                        difference.Where = buffer;
+                        difference.Where = $"{buffer}[{at}]: {BitConverter.UInt32BitsToSingle(g[at]):R} on Vulkan, {BitConverter.UInt32BitsToSingle(c[at]):R} on the CPU";
                     }
                 }
             }
@@ -168,11 +173,13 @@ namespace Rill.Sph.Tests.Host
 
         /// <summary>
         /// The largest difference between two copies of a buffer, word by word: 0 where the bits agree; otherwise
-        /// |a - b| / max(|a|, |b|, 1e-6 of the buffer's largest magnitude) of the words read as floats. Integers
-        /// (denormal as floats) that differ come out as large relative differences too.
+        /// |a - b| / max(|a|, |b|, the buffer's largest magnitude) of the words read as floats, so that a velocity
+        /// component near zero is held to the scene's speeds, not to itself. Integers (denormal as floats) that
+        /// differ come out as large differences, as does a NaN or an infinity on either side.
         /// </summary>
-        public static double Compare(uint[] a, uint[] b)
+        public static double Compare(uint[] a, uint[] b, out int worst)
         {
+            worst = 0;
             double scale = 0;
             for (int i = 0; i < a.Length; i++)
                 scale = Math.Max(scale, Math.Max(Magnitude(a[i]), Magnitude(b[i])));
@@ -181,11 +188,28 @@ namespace Rill.Sph.Tests.Host
             {
                 if (a[i] == b[i]) continue;
                 float x = BitConverter.UInt32BitsToSingle(a[i]), y = BitConverter.UInt32BitsToSingle(b[i]);
-                if (!float.IsFinite(x) || !float.IsFinite(y)) return double.PositiveInfinity;
-                double d = Math.Abs((double)x - y) / Math.Max(Math.Max(Math.Abs(x), Math.Abs(y)), 1e-6 * scale);
-                largest = Math.Max(largest, d);
+                if (!float.IsFinite(x) || !float.IsFinite(y))
+                {
+                    worst = i;
+                    return double.PositiveInfinity;
+                }
+                double d = Math.Abs((double)x - y) / Math.Max(Math.Max(Math.Abs(x), Math.Abs(y)), scale);
+                if (d > largest)
+                {
+                    largest = d;
+                    worst = i;
+                }
             }
             return largest;
+        }
+
+        /// <summary>0 if both devices gave each cell the same ranks (the cell's arrival order may differ), else 1.</summary>
+        static double SameRanksPerCell(Pair sortKeys, uint[] gpuRanks, uint[] cpuRanks)
+        {
+            uint[] g = sortKeys.Words(fromGpu: true), c = sortKeys.Words(fromGpu: false);
+            var a = g.Zip(gpuRanks, (k, r) => ((ulong)k << 32) | r).OrderBy(p => p);
+            var b = c.Zip(cpuRanks, (k, r) => ((ulong)k << 32) | r).OrderBy(p => p);
+            return a.SequenceEqual(b) ? 0 : 1;
         }
 
         static double Magnitude(uint word)

@@ -90,12 +90,11 @@ namespace Rill.Sph
         public bool Done => true;
         public bool HasError => false;
 
+        /// <summary>As much of data as the bytes read fill, as AsyncGPUReadbackRequest.GetData's view of them.</summary>
         public void GetData<T>(T[] data) where T : unmanaged
         {
-            int size = BurstBinding.SizeOf(typeof(T));
-            if ((long)data.Length * size > bytes.Length)
-                throw new ArgumentException($"{data.Length} x {typeof(T).Name} is more than the {bytes.Length} bytes read");
-            MemoryMarshal.Cast<byte, T>(bytes).Slice(0, data.Length).CopyTo(data);
+            Span<T> arrived = MemoryMarshal.Cast<byte, T>(bytes);
+            arrived.Slice(0, Math.Min(arrived.Length, data.Length)).CopyTo(data);
         }
     }
 }

@@ -22,6 +22,48 @@ namespace Rill.Sph
                 BurstKernel.PerThread<OpenArguments>("OpenArguments", 1),
                 BurstKernel.PerThread<WriteDrawArguments>("WriteDrawArguments", 1),
             },
+            ["CountingSort"] = new[]
+            {
+                BurstKernel.PerThread<CountCells>("CountCells", CountingSort.Threads),
+                BurstKernel.PerThread<CountCellsDraining>("CountCellsDraining", CountingSort.Threads),
+                BurstKernel.PerGroupOf<SumBlockSums>("SumBlockSums", CountingSort.ScanThreads),
+                BurstKernel.PerGroupOf<ScanBlockSums>("ScanBlockSums", CountingSort.ScanThreads),
+                BurstKernel.PerThread<WriteCellStarts>("WriteCellStarts", CountingSort.Threads),
+                BurstKernel.PerThread<ListCellMembers>("ListCellMembers", CountingSort.Threads),
+                BurstKernel.PerThread<ScatterParticles>("ScatterParticles", CountingSort.Threads),
+            },
+            ["NeighbourList"] = new[] { BurstKernel.PerThread<ListNeighbours>("ListNeighbours", 128) },
+            ["TimeStep"] = new[]
+            {
+                BurstKernel.PerThread<ReduceMotion>("ReduceMotion", TimeStep.Threads),
+                BurstKernel.PerGroupOf<ChooseTimeStep>("ChooseTimeStep", TimeStep.ChooseThreads),
+            },
+            ["Integrate"] = new[]
+            {
+                BurstKernel.PerThread<IntegrateFixed>("Integrate", Integrate.Threads),
+                BurstKernel.PerThread<IntegrateAdaptive>("IntegrateAdaptive", Integrate.Threads),
+                BurstKernel.PerThread<Advect>("Advect", Integrate.Threads),
+                BurstKernel.PerThread<MoveColliders>("MoveColliders", MoveCollider.Threads),
+                BurstKernel.PerThread<MoveCollidersAdaptive>("MoveCollidersAdaptive", MoveCollider.Threads),
+            },
+            ["Viscosity"] = new[]
+            {
+                BurstKernel.PerThread<AddViscosity>("AddViscosity", 128),
+                BurstKernel.PerThread<AddLaplacianViscosity>("AddLaplacianViscosity", 128),
+            },
+            ["Dfsph"] = new[]
+            {
+                BurstKernel.PerThread<ComputeDensityAndFactor>("ComputeDensityAndFactor", Dfsph.Threads),
+                BurstKernel.PerThread<BeginDivergenceSolve>("BeginDivergenceSolve", Dfsph.Threads),
+                BurstKernel.PerThread<BeginDensitySolve>("BeginDensitySolve", Dfsph.Threads),
+                BurstKernel.PerThread<ApplyDivergencePressure>("ApplyDivergencePressure", Dfsph.Threads),
+                BurstKernel.PerThread<ApplyDensityPressure>("ApplyDensityPressure", Dfsph.Threads),
+                BurstKernel.PerGroupOf<ComputeDivergenceResidual>("ComputeDivergenceResidual", Dfsph.Threads),
+                BurstKernel.PerGroupOf<ComputeDensityResidual>("ComputeDensityResidual", Dfsph.Threads),
+                BurstKernel.PerGroupOf<FinishDivergenceIteration>("FinishDivergenceIteration", Dfsph.FinishThreads),
+                BurstKernel.PerGroupOf<FinishDensityIteration>("FinishDensityIteration", Dfsph.FinishThreads),
+                BurstKernel.PerThread<PredictVelocity>("PredictVelocity", Dfsph.Threads),
+            },
         };
 
         /// <summary>Every ported kernel: (shader, kernel, numthreads.x).</summary>

@@ -24,6 +24,11 @@ namespace Unity.Mathematics
         public static float3 max(float3 x, float3 y) => new float3(max(x.x, y.x), max(x.y, y.y), max(x.z, y.z));
         public static float abs(float x) => System.Math.Abs(x);
         public static float length(float3 x) => sqrt(dot(x, x));
+        public static float dot(float4 x, float4 y) => x.x * y.x + x.y * y.y + x.z * y.z + x.w * y.w;
+        public static float3 cross(float3 x, float3 y) => new float3(x.y * y.z - x.z * y.y, x.z * y.x - x.x * y.z, x.x * y.y - x.y * y.x);
+        public static float rsqrt(float x) => 1.0f / sqrt(x);
+        public static float3 normalize(float3 x) => rsqrt(dot(x, x)) * x;
+        public static float4 normalize(float4 x) => rsqrt(dot(x, x)) * x;
 
         /// <summary>Trailing zero bits; 32 for 0 (HLSL's firstbitlow gives 0xFFFFFFFF there).</summary>
         public static int tzcnt(uint x)
@@ -51,6 +56,7 @@ namespace Unity.Mathematics
         public static float sqrt(float x) => (float)System.Math.Sqrt(x);
 
         public static float floor(float x) => (float)System.Math.Floor(x);
+        public static float pow(float x, float y) => (float)System.Math.Pow(x, y);
         public static float3 floor(float3 x) => new float3(floor(x.x), floor(x.y), floor(x.z));
     }
 }
