@@ -7,7 +7,8 @@ using Rill.Sph.Host.Cli;
 namespace Rill.Sph.CpuBench
 {
     /// <summary>
-    /// `dotnet run --project Tools~/CpuBench -c Release -- [burst|device] N,N,...`: ms per substep of the
+    /// `dotnet run --project Tools~/CpuBench -c Release -- [burst|device] N,N,...`: ms per substep of the CPU path,
+    /// BurstFluidSolver (burst) or FluidSolver on BurstComputeDevice (device), on the
     /// dam-break sample refilled to N particles (Bench.Resized, h = 2 spacings), Dfsph with FluidSettings.Water's
     /// defaults and the counting sort, after warm-up substeps; prints the median and the spread of single substeps.
     /// </summary>
@@ -28,7 +29,8 @@ namespace Rill.Sph.CpuBench
                 Func<int, double[]> run = solver switch
                 {
                     "burst" => n => TimeBurst(scene, n),
-                    _ => throw new ArgumentException($"solver {solver}: must be burst"),
+                    "device" => n => TimeDevice(scene, n),
+                    _ => throw new ArgumentException($"solver {solver}: must be burst or device"),
                 };
                 double[] ms = run(Measured);
                 Array.Sort(ms);
@@ -46,6 +48,24 @@ namespace Rill.Sph.CpuBench
             {
                 var clock = Stopwatch.StartNew();
                 burst.Step();
+                ms[i] = clock.Elapsed.TotalMilliseconds;
+            }
+            return ms;
+        }
+
+        /// <summary>FluidSolver on BurstComputeDevice; each substep ends when its last job has run (Synchronize).</summary>
+        static double[] TimeDevice(FluidScene scene, int n)
+        {
+            using var device = new BurstComputeDevice();
+            using var solver = new FluidSolver(device, scene);
+            solver.Step(WarmUp);
+            solver.Synchronize();
+            var ms = new double[n];
+            for (int i = 0; i < n; i++)
+            {
+                var clock = Stopwatch.StartNew();
+                solver.Step();
+                solver.Synchronize();
                 ms[i] = clock.Elapsed.TotalMilliseconds;
             }
             return ms;

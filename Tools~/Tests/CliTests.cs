@@ -92,6 +92,36 @@ namespace Rill.Sph.Tests.Host
             Assert.That(stderr, Does.StartWith("rill: "));
         }
 
+        // A small Dfsph block on the CPU device and on Vulkan: the same report, up to rounding, and the CPU device named.
+        [Test]
+        public void RunOnTheCpuDeviceMatchesVulkan()
+        {
+            string scene = SceneFile(
+                "{ \"container\": { \"min\": [0, 0, 0], \"max\": [0.2, 0.2, 0.1] }, \"blocks\": [ { \"min\": [0, 0, 0], \"max\": [0.1, 0.12, 0.1] } ], " +
+                "\"settings\": { \"method\": \"dfsph\", \"particleSpacing\": 0.02, \"smoothingRadius\": 0.04 } }");
+            var reports = new System.Collections.Generic.Dictionary<string, JsonElement>();
+            foreach (string device in new[] { "cpu", "vulkan" })
+            {
+                var (code, stdout, stderr) = Rill("run", scene, "--steps", "4", "--device", device, "--out", dir);
+                Assert.That(code, Is.EqualTo(0), stderr);
+                using var report = JsonDocument.Parse(File.ReadAllText(Path.Combine(dir, "report.json")));
+                reports[device] = report.RootElement.Clone();
+            }
+            Assert.That(reports["cpu"].GetProperty("deviceType").GetString(), Is.EqualTo("CpuJobs"));
+            Assert.That(reports["vulkan"].GetProperty("deviceType").GetString(), Is.Not.EqualTo("CpuJobs"));
+            double cpuTime = reports["cpu"].GetProperty("simulatedSeconds").GetDouble(), gpuTime = reports["vulkan"].GetProperty("simulatedSeconds").GetDouble();
+            Assert.That(cpuTime, Is.GreaterThan(0));
+            Assert.That(cpuTime, Is.EqualTo(gpuTime).Within(1e-5 * gpuTime));
+        }
+
+        [Test]
+        public void AnUnknownDeviceIsNamed()
+        {
+            var (code, _, stderr) = Rill("run", Path.Combine(PackageRoot.Path, "Samples~/DamBreak/dam-break-demo.json"), "--device", "tpu", "--out", dir);
+            Assert.That(code, Is.EqualTo(2));
+            Assert.That(stderr, Does.Contain("--device = 'tpu'").And.Contain("vulkan or cpu"));
+        }
+
         [Test]
         public void TheFloatingCrateSampleMovesItsBodies()
         {

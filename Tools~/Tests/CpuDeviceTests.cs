@@ -19,21 +19,6 @@ namespace Rill.Sph.Tests.Host
         {
             "ColliderForces.FinishColliderImpulses",
             "ColliderForces.SumColliderImpulses",
-            "Density.ComputeDensity",
-            "Emitters.EmitParticles",
-            "Emitters.PlanEmission",
-            "Forces.AddPressureForces",
-            "NeighbourGrid.ComputeCellKeys",
-            "NeighbourGrid.ComputeCellKeysDraining",
-            "NeighbourGrid.FindCellStarts",
-            "NeighbourGrid.ReorderParticles",
-            "NeighbourGrid.SortPairs",
-            "NeighbourStats.CountListedNeighbours",
-            "NeighbourStats.CountNeighbours",
-            "Statistics.FinishStatistics",
-            "Statistics.ReduceStatistics",
-            "Wcsph.AddPressureForces",
-            "Wcsph.ComputeDensity",
         };
 
         static IEnumerable<(string shader, string kernel)> AllKernels()
@@ -99,28 +84,66 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
-        // Every output within 1e-5 of its buffer's largest magnitude, but the density solve's corrections: they are
-        // rho / rho0 + dt rate - 1, about 1e-3 where the lattice is nearly at rest, so the last bits of rho and of the
-        // rate (the same operations in the same order; lavapipe may fuse multiply-adds) come out a thousand times larger.
-        [Test]
-        public void EachPortedKernelMatchesVulkanOnTheSameInputs()
+        /// <summary>Scenes that between them dispatch every ported kernel.</summary>
+        public static IEnumerable<TestCaseData> Scenes()
+        {
+            yield return new TestCaseData("dfsph", (Func<FluidScene>)Tank).SetName("{m}(dfsph tank)");
+            yield return new TestCaseData("wcsph bitonic, no list", (Func<FluidScene>)(() =>
+            {
+                FluidScene scene = Tank();
+                scene.Settings.Method = PressureMethod.Wcsph;
+                scene.Settings.Sort = NeighbourSort.Bitonic;
+                return scene;
+            })).SetName("{m}(wcsph, bitonic sort, no neighbour list)");
+            yield return new TestCaseData("muller2003 emitters drains", (Func<FluidScene>)(() =>
+            {
+                FluidScene scene = Tank();
+                scene.Settings = FluidSettings.Seed2003();
+                scene.Settings.ParticleSpacing = 0.02f;
+                scene.Settings.SmoothingRadius = 0.034f;
+                scene.Settings.TimeStep = (float)Math.Min(scene.Settings.TimeStep, 0.9 * scene.Settings.StableTimeStep);
+                scene.Emitters.Add(Emitter.Box(new System.Numerics.Vector3(0.15f, 0.15f, 0.06f), new System.Numerics.Vector3(0.04f, 0.04f, 0.04f), new System.Numerics.Vector3(0, -0.5f, 0), 250f, 0));
+                scene.Drains.Add(Drain.Sphere(new System.Numerics.Vector3(0.02f, 0.02f, 0.02f), 0.03f));
+                scene.Capacity = 600;
+                return scene;
+            })).SetName("{m}(muller2003, emitters and drains)");
+        }
+
+        // Every output within 1e-5 of its buffer's largest magnitude, but two that amplify the last bits of a density (the
+        // same operations in the same order on both devices; lavapipe may fuse multiply-adds): the density solve's
+        // corrections are rho / rho0 + dt rate - 1, about 1e-3 where the lattice is nearly at rest, and Wcsph's Tait
+        // pressure is B ((rho / rho0)^7 - 1), seven times the density's rounding over a ratio near 1.
+        static readonly Dictionary<string, double> Amplifying = new Dictionary<string, double>
+        {
+            ["Dfsph.ComputeDensityResidual"] = 1e-4,
+            ["Wcsph.ComputeDensity"] = 1e-4,
+        };
+
+        [TestCaseSource(nameof(Scenes))]
+        public void EachPortedKernelMatchesVulkanOnTheSameInputs(string name, Func<FluidScene> make)
         {
             using var cpu = new BurstComputeDevice();
             var lockstep = new LockstepDevice(Gpu.Device, cpu);
-            using (var solver = new FluidSolver(lockstep, Tank()))
+            FluidScene scene = make();
+            using (var solver = new FluidSolver(lockstep, scene))
             {
+                solver.ListNeighbours = !name.Contains("no list");
                 solver.Step(3);
+                solver.RequestSummary();
+                solver.Advance(1 / 60.0);
                 solver.Advance(1 / 60.0);
                 solver.ReadState();
+                solver.CountNeighbours();
+                solver.CountListedNeighbours();
             }
             foreach (var (kernel, d) in lockstep.Differences.OrderBy(k => k.Key, StringComparer.Ordinal))
-                TestContext.Progress.WriteLine($"{kernel,-40} {d.Dispatches,4} dispatches, largest difference {d.Largest:0.###e+0} ({d.Where})");
-            TestContext.Progress.WriteLine($"not ported, run on Vulkan only: {string.Join(", ", lockstep.Unported)}");
+                TestContext.Progress.WriteLine($"{kernel,-40} {d.Dispatches,4} dispatches, largest difference {d.Largest:0.###e+0} {d.Where}");
+            Assert.That(lockstep.Unported, Is.Empty, "kernels without a CPU port");
             Assert.That(lockstep.Differences, Is.Not.Empty);
             foreach (var (kernel, d) in lockstep.Differences)
-                Assert.That(d.Largest, Is.LessThanOrEqualTo(kernel == "Dfsph.ComputeDensityResidual" ? 1e-4 : 1e-5), $"{kernel}: {d.Where}");
+                Assert.That(d.Largest, Is.LessThanOrEqualTo(Amplifying.TryGetValue(kernel, out double tolerance) ? tolerance : 1e-5), $"{kernel}: {d.Where}");
         }
-    
+
         // One substep and several: every particle's state on the CPU device within 1e-5 of Vulkan's, each quantity
         // relative to its largest magnitude in the scene (positions to the box). The pressure is the sum of a solve's
         // corrections, which carry the amplified rounding of EachPortedKernelMatchesVulkanOnTheSameInputs into the next

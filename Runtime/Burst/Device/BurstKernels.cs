@@ -32,6 +32,14 @@ namespace Rill.Sph
                 BurstKernel.PerThread<ListCellMembers>("ListCellMembers", CountingSort.Threads),
                 BurstKernel.PerThread<ScatterParticles>("ScatterParticles", CountingSort.Threads),
             },
+            ["NeighbourGrid"] = new[]
+            {
+                BurstKernel.PerThread<ComputeCellKeys>("ComputeCellKeys", NeighbourGrid.Threads),
+                BurstKernel.PerThread<ComputeCellKeysDraining>("ComputeCellKeysDraining", NeighbourGrid.Threads),
+                BurstKernel.PerThread<SortPairs>("SortPairs", NeighbourGrid.Threads),
+                BurstKernel.PerThread<FindCellStarts>("FindCellStarts", NeighbourGrid.Threads),
+                BurstKernel.PerThread<ReorderParticles>("ReorderParticles", NeighbourGrid.Threads),
+            },
             ["NeighbourList"] = new[] { BurstKernel.PerThread<ListNeighbours>("ListNeighbours", 128) },
             ["TimeStep"] = new[]
             {
@@ -50,6 +58,28 @@ namespace Rill.Sph
             {
                 BurstKernel.PerThread<AddViscosity>("AddViscosity", 128),
                 BurstKernel.PerThread<AddLaplacianViscosity>("AddLaplacianViscosity", 128),
+            },
+            ["Density"] = new[] { BurstKernel.PerThread<Muller2003Density>("ComputeDensity", Methods.Threads) },
+            ["Forces"] = new[] { BurstKernel.PerThread<Muller2003Pressure>("AddPressureForces", Methods.Threads) },
+            ["Wcsph"] = new[]
+            {
+                BurstKernel.PerThread<WcsphDensity>("ComputeDensity", Methods.Threads),
+                BurstKernel.PerThread<WcsphPressure>("AddPressureForces", Methods.Threads),
+            },
+            ["Emitters"] = new[]
+            {
+                BurstKernel.PerThread<PlanEmission>("PlanEmission", 1),
+                BurstKernel.PerThread<EmitParticles>("EmitParticles", Kernels.Emitters.Threads),
+            },
+            ["Statistics"] = new[]
+            {
+                BurstKernel.PerThread<ReduceStatistics>("ReduceStatistics", Kernels.Statistics.Threads),
+                BurstKernel.PerGroupOf<FinishStatistics>("FinishStatistics", Kernels.Statistics.FinishThreads),
+            },
+            ["NeighbourStats"] = new[]
+            {
+                BurstKernel.PerThread<CountNeighbours>("CountNeighbours", NeighbourStats.Threads),
+                BurstKernel.PerThread<CountListedNeighbours>("CountListedNeighbours", NeighbourStats.Threads),
             },
             ["Dfsph"] = new[]
             {

@@ -37,17 +37,4 @@ namespace Rill.Sph.Kernels
 
         public bool Mirrored(uint subset) => (subset & mask) == subset;
     }
-
-    /// <summary>What Boundaries/Colliders.hlsl's SampleColliders gives a scene without colliders, the only kind ported yet.</summary>
-    struct BoundarySample
-    {
-        public float3 gradient;
-        public float volume, flux;
-
-        public static BoundarySample OfColliders(in FluidConstants c)
-        {
-            Integrate.RequireNoColliders(c);
-            return new BoundarySample { gradient = 0, volume = 1 - 1 + 0, flux = 0 };
-        }
-    }
 }

@@ -25,7 +25,7 @@ namespace Rill.Sph.Host.Cli
 
         public const string Usage =
             "usage: rill demo [--full] [--out DIR] [--seconds S]\n" +
-            "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]]\n" +
+            "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]] [--device vulkan|cpu]\n" +
             "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]\n" +
             "       rill bench --render [--out DIR] [--frames N] [--sizes N,N,...] [--resolution WxH]\n" +
             "       rill validate [--out DIR] [--small] [--sweep] [--convergence] [--scene-s SCENE.json] [--only GROUP,...]\n";
@@ -96,6 +96,20 @@ namespace Rill.Sph.Host.Cli
             }
         }
 
+        /// <summary>
+        /// --device: "vulkan" (the default), the device of OpenDevice(); "cpu", the CPU as a compute device
+        /// (Runtime/Burst's BurstComputeDevice on the stand-ins of Tools~/UnityRuntime). Anything else is an input error (2).
+        /// </summary>
+        public static IComputeDevice OpenDevice(string name) => name switch
+        {
+            "vulkan" => OpenDevice(),
+            "cpu" => new BurstComputeDevice(),
+            _ => throw new CommandLineException($"--device = '{name}': must be vulkan or cpu"),
+        };
+
+        /// <summary>What kind of device it is, for the report: Vulkan's device type, or "CpuJobs".</summary>
+        public static string DeviceType(IComputeDevice device) => device is VulkanComputeDevice vulkan ? vulkan.DeviceType.ToString() : "CpuJobs";
+
         static int Run(Options options, TextWriter stdout)
         {
             string scenePath = options.Positional(0, "SCENE.json");
@@ -106,10 +120,15 @@ namespace Rill.Sph.Host.Cli
             if (!movie && options.String("--mode") != null)
                 throw new CommandLineException("--mode chooses how the movie is drawn: it needs --movie");
             RenderMode mode = Mode(options);
+            string deviceName = options.String("--device") ?? "vulkan";
+            if (deviceName != "vulkan" && deviceName != "cpu")
+                throw new CommandLineException($"--device = '{deviceName}': must be vulkan or cpu");
+            if (movie && deviceName != "vulkan")
+                throw new CommandLineException($"--movie draws with Vulkan: it needs --device vulkan, not {deviceName}");
             options.ThrowIfUnused();
 
             SceneFile.Loaded scene = SceneFile.Load(scenePath);
-            return Simulate(scene, steps, outDir, dump, stdout, movie: movie, mode: mode);
+            return Simulate(scene, steps, outDir, dump, stdout, movie: movie, mode: mode, deviceName: deviceName);
         }
 
         /// <summary>The sample that shows the splash in about a minute on a CPU (dam-break-demo.json) with
@@ -146,7 +165,7 @@ namespace Rill.Sph.Host.Cli
         }
 
         static int Simulate(SceneFile.Loaded scene, long? steps, string outDir, bool dump, TextWriter stdout, bool image = false, bool movie = false,
-            RenderMode mode = RenderMode.Spheres)
+            RenderMode mode = RenderMode.Spheres, string deviceName = "vulkan")
         {
             // Everything the run will write is tried before it starts.
             OutputFolder output = OutputFolder.Prepare(outDir);
@@ -166,8 +185,8 @@ namespace Rill.Sph.Host.Cli
                     throw new CommandLineException($"--movie: {frames:G4} frames planned ({plannedSeconds:G4} simulated s at {Movie.FramesPerSecond} per s): at most {MaxFrames}; fewer --steps or a shorter duration");
                 plannedFrames = (int)frames;
             }
-            using var device = OpenDevice();
-            stdout.WriteLine($"device: {device.Name} ({device.DeviceType})");
+            using IComputeDevice device = OpenDevice(deviceName);
+            stdout.WriteLine($"device: {device.Name} ({DeviceType(device)})");
             foreach (string bake in scene.Bakes)
                 stdout.WriteLine("mesh " + bake);
             FluidSettings settings = scene.Scene.Settings;
@@ -180,7 +199,7 @@ namespace Rill.Sph.Host.Cli
             Action<FluidSolver> observe = null;
             if (movie)
             {
-                recorder = new Movie(device, scene, mode, framesPath, plannedFrames);
+                recorder = new Movie((VulkanComputeDevice)device, scene, mode, framesPath, plannedFrames);
                 double nextFrame = 0;
                 observe = solver =>
                 {

@@ -12,14 +12,14 @@ namespace Rill.Sph.Host.Cli
     /// <summary>report.json of a run (fields documented in Documentation~/scene-format.md).</summary>
     public static class Report
     {
-        public static Dictionary<string, object> Build(Simulation run, VulkanComputeDevice device, FluidScene scene)
+        public static Dictionary<string, object> Build(Simulation run, IComputeDevice device, FluidScene scene)
         {
             FluidSettings s = scene.Settings;
             return new Dictionary<string, object>
             {
                 ["scene"] = run.SceneName,
                 ["device"] = device.Name,
-                ["deviceType"] = device.DeviceType.ToString(),
+                ["deviceType"] = Commands.DeviceType(device),
                 ["particles"] = run.Particles,
                 ["particleFlow"] = scene.Emitters.Count + scene.Drains.Count > 0
                     ? new Dictionary<string, long>

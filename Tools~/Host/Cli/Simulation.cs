@@ -59,9 +59,11 @@ namespace Rill.Sph.Host.Cli
         /// samples the diagnostics about samples times and stops early on NaN. `observe` sees the solver before the
         /// first frame or step and after each one (the movie takes its frames there).
         /// </summary>
-        public static Simulation Run(VulkanComputeDevice device, SceneFile.Loaded scene, long? steps, int samples = 50, bool showProgress = true,
+        public static Simulation Run(IComputeDevice device, SceneFile.Loaded scene, long? steps, int samples = 50, bool showProgress = true,
             Action<FluidSolver> observe = null)
         {
+            // The CPU device runs each job when it is read: it has no queue to flush or wait on, and times no kernel.
+            var vulkan = device as VulkanComputeDevice;
             var result = new Simulation { SceneName = scene.Name };
             using var solver = new FluidSolver(device, scene.Scene);
             result.Particles = solver.ParticleCount;
@@ -74,9 +76,9 @@ namespace Rill.Sph.Host.Cli
             var progress = new Progress(byFrames ? "frame" : "step", planned);
 
             observe?.Invoke(solver);
-            device.Wait();
-            device.ResetTimings();
-            long submissions = device.SubmissionCount, dispatches = device.Dispatches, waitsInFrames = 0, throttleWaits = 0;
+            vulkan?.Wait();
+            vulkan?.ResetTimings();
+            long submissions = Submissions(device), dispatches = Dispatches(device), waitsInFrames = 0, throttleWaits = 0;
             var wall = Stopwatch.StartNew();
             TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
             var clock = new Stopwatch();
@@ -85,16 +87,16 @@ namespace Rill.Sph.Host.Cli
                 clock.Restart();
                 if (byFrames)
                 {
-                    long before = device.Waits;
+                    long before = Waits(device);
                     if (bodies != null)
                         bodies.Advance(FrameSeconds);
                     else
                         solver.Advance(FrameSeconds);
-                    waitsInFrames += device.Waits - before;
+                    waitsInFrames += Waits(device) - before;
                     // The end of a frame: sent without a wait, unless the ring of submissions is full (the GPU is behind).
-                    before = device.Waits;
-                    device.Flush();
-                    throttleWaits += device.Waits - before;
+                    before = Waits(device);
+                    vulkan?.Flush();
+                    throttleWaits += Waits(device) - before;
                     result.FrameMilliseconds.Add(clock.Elapsed.TotalMilliseconds);
                 }
                 else
@@ -149,8 +151,8 @@ namespace Rill.Sph.Host.Cli
                 long frames = result.FrameMilliseconds.Count;
                 result.Frames = frames;
                 FrameReport r = solver.LatestReport;
-                result.SubmissionsPerFrame = (double)(device.SubmissionCount - submissions) / Math.Max(frames, 1);
-                result.DispatchesPerFrame = (double)(device.Dispatches - dispatches) / Math.Max(frames, 1);
+                result.SubmissionsPerFrame = (double)(Submissions(device) - submissions) / Math.Max(frames, 1);
+                result.DispatchesPerFrame = (double)(Dispatches(device) - dispatches) / Math.Max(frames, 1);
                 result.WaitsInFrames = waitsInFrames;
                 result.ThrottleWaitsPerFrame = (double)throttleWaits / Math.Max(frames, 1);
                 result.SubstepsPerFrame = (double)result.Steps / Math.Max(frames, 1);
@@ -161,8 +163,10 @@ namespace Rill.Sph.Host.Cli
                 foreach (double ms in result.FrameMilliseconds)
                     result.StepMilliseconds.Add(ms / Math.Max(result.SubstepsPerFrame, 1e-9));
             }
-            result.TimingProblem = device.TimingProblem;
-            result.KernelMillisecondsPerStep = device.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / Math.Max(result.Steps, 1));
+            result.TimingProblem = vulkan != null ? vulkan.TimingProblem : "the CPU device does not time its kernels";
+            result.KernelMillisecondsPerStep = vulkan != null
+                ? vulkan.Timings.ToDictionary(t => t.Key, t => t.Value.Milliseconds / Math.Max(result.Steps, 1))
+                : new Dictionary<string, double>();
             result.FinalState = solver.ReadState();
             result.Capacity = solver.Capacity;
             result.FinalParticles = solver.ParticleCount;
@@ -174,6 +178,10 @@ namespace Rill.Sph.Host.Cli
                 result.FinalBodies.Add(bodies[k].Collider);
             return result;
         }
+
+        static long Submissions(IComputeDevice device) => (device as VulkanComputeDevice)?.SubmissionCount ?? 0;
+        static long Waits(IComputeDevice device) => (device as VulkanComputeDevice)?.Waits ?? 0;
+        static long Dispatches(IComputeDevice device) => device is VulkanComputeDevice v ? v.Dispatches : ((BurstComputeDevice)device).Dispatches;
 
         static RigidBody Body(FluidCollider shape, SceneFile.Body body)
         {

@@ -23,6 +23,8 @@ namespace Unity.Mathematics
         public static float3 min(float3 x, float3 y) => new float3(min(x.x, y.x), min(x.y, y.y), min(x.z, y.z));
         public static float3 max(float3 x, float3 y) => new float3(max(x.x, y.x), max(x.y, y.y), max(x.z, y.z));
         public static float abs(float x) => System.Math.Abs(x);
+        public static float saturate(float x) => clamp(x, 0.0f, 1.0f);
+        public static float clamp(float valueToClamp, float lowerBound, float upperBound) => max(lowerBound, min(upperBound, valueToClamp));
         public static float length(float3 x) => sqrt(dot(x, x));
         public static float dot(float4 x, float4 y) => x.x * y.x + x.y * y.y + x.z * y.z + x.w * y.w;
         public static float3 cross(float3 x, float3 y) => new float3(x.y * y.z - x.z * y.y, x.z * y.x - x.x * y.z, x.x * y.y - x.y * y.x);
