@@ -14,13 +14,6 @@ namespace Rill.Sph.Tests.Host
     /// </summary>
     public class CpuDeviceTests
     {
-        /// <summary>The kernels without a CPU port yet; EveryKernelHasACpuPort waits for this list to empty.</summary>
-        static readonly string[] NotYetPorted =
-        {
-            "ColliderForces.FinishColliderImpulses",
-            "ColliderForces.SumColliderImpulses",
-        };
-
         static IEnumerable<(string shader, string kernel)> AllKernels()
         {
             string root = Path.Combine(PackageRoot.Path, "Runtime", "Shaders");
@@ -42,15 +35,13 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
-        public void TheListOfKernelsNotYetPortedIsExact()
+        public void EveryKernelHasACpuPort()
         {
             var ported = new HashSet<string>(BurstKernels.All.Select(k => $"{k.shader}.{k.kernel}"));
-            var missing = AllKernels().Select(k => $"{k.shader}.{k.kernel}").Where(k => !ported.Contains(k)).ToList();
-            Assert.That(missing, Is.EquivalentTo(NotYetPorted));
+            var all = AllKernels().Select(k => $"{k.shader}.{k.kernel}").ToList();
+            Assert.That(all, Has.Count.GreaterThanOrEqualTo(50), "the .compute files' kernels");
+            Assert.That(all.Where(k => !ported.Contains(k)), Is.Empty, "kernels without a CPU port (Runtime/Burst/Device/BurstKernels.cs)");
         }
-
-        [Test, Ignore("kernels without a CPU port: see NotYetPorted")]
-        public void EveryKernelHasACpuPort() => Assert.That(NotYetPorted, Is.Empty);
 
         [Test]
         public void AMissingShaderOrKernelIsNamed()
@@ -88,6 +79,24 @@ namespace Rill.Sph.Tests.Host
         public static IEnumerable<TestCaseData> Scenes()
         {
             yield return new TestCaseData("dfsph", (Func<FluidScene>)Tank).SetName("{m}(dfsph tank)");
+            yield return new TestCaseData("dfsph colliders", (Func<FluidScene>)(() =>
+            {
+                FluidScene scene = Tank();
+                var tilt = System.Numerics.Quaternion.CreateFromAxisAngle(System.Numerics.Vector3.UnitZ, 0.3f);
+                scene.Colliders.Add(FluidCollider.Sphere(new System.Numerics.Vector3(0.05f, 0.03f, 0.06f), 0.03f).Moving(new System.Numerics.Vector3(0.2f, 0, 0)).Reporting());
+                scene.Colliders.Add(FluidCollider.Box(new System.Numerics.Vector3(0.14f, 0.04f, 0.06f), new System.Numerics.Vector3(0.02f, 0.03f, 0.03f), tilt).Reporting());
+                scene.Colliders.Add(FluidCollider.Capsule(new System.Numerics.Vector3(0.08f, 0.1f, 0.06f), 0.015f, 0.02f, tilt));
+                var field = SignedDistanceField.FromFunction(p => p.Length - 0.025, new System.Numerics.Vector3(0.03f, 0.03f, 0.03f), 0.005f);
+                scene.Colliders.Add(FluidCollider.Mesh(new System.Numerics.Vector3(0.15f, 0.12f, 0.06f), System.Numerics.Quaternion.Identity, field));
+                return scene;
+            })).SetName("{m}(dfsph, sphere, box, capsule and mesh colliders)");
+            yield return new TestCaseData("wcsph colliders", (Func<FluidScene>)(() =>
+            {
+                FluidScene scene = Tank();
+                scene.Settings.Method = PressureMethod.Wcsph;
+                scene.Colliders.Add(FluidCollider.Box(new System.Numerics.Vector3(0.14f, 0.04f, 0.06f), new System.Numerics.Vector3(0.02f, 0.03f, 0.03f)));
+                return scene;
+            })).SetName("{m}(wcsph, a box collider)");
             yield return new TestCaseData("wcsph bitonic, no list", (Func<FluidScene>)(() =>
             {
                 FluidScene scene = Tank();

@@ -56,10 +56,13 @@ namespace Rill.Sph
                 throw new ArgumentOutOfRangeException(nameof(groupsX), $"{Name}.{port.Name}: thread groups ({groupsX}, {groupsY}, {groupsZ}) must not be negative");
             if (groupsX == 0 || groupsY == 0 || groupsZ == 0)
                 return;
-            if (groupsY != 1 || groupsZ != 1)
-                throw new NotSupportedException($"{Name}.{port.Name}: the CPU ports run one row of thread groups, not ({groupsX}, {groupsY}, {groupsZ})");
-            object job = BurstBinding.Fill(Name, port, buffers[kernel], constants, new Dictionary<string, int>(loose));
-            device.Enqueue(after => port.Schedule(job, groupsX, after));
+            // A kernel run per group sees groups (x, y) as Execute(x + ThreadGroupsX y); one run per thread, one row.
+            if (groupsZ != 1 || (groupsY != 1 && !port.PerGroup))
+                throw new NotSupportedException($"{Name}.{port.Name}: its CPU port runs {(port.PerGroup ? "a plane" : "one row")} of thread groups, not ({groupsX}, {groupsY}, {groupsZ})");
+            var values = new Dictionary<string, int>(loose) { ["ThreadGroupsX"] = groupsX };
+            object job = BurstBinding.Fill(Name, port, buffers[kernel], constants, values);
+            int groups = checked(groupsX * groupsY);
+            device.Enqueue(after => port.Schedule(job, groups, after));
         }
 
         public void DispatchIndirect(int kernel, IComputeBuffer arguments, int byteOffset)

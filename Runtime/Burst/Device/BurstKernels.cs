@@ -71,6 +71,11 @@ namespace Rill.Sph
                 BurstKernel.PerThread<PlanEmission>("PlanEmission", 1),
                 BurstKernel.PerThread<EmitParticles>("EmitParticles", Kernels.Emitters.Threads),
             },
+            ["ColliderForces"] = new[]
+            {
+                BurstKernel.PerGroupOf<SumColliderImpulses>("SumColliderImpulses", Kernels.ColliderForces.Threads),
+                BurstKernel.PerGroupOf<FinishColliderImpulses>("FinishColliderImpulses", Kernels.ColliderForces.Threads),
+            },
             ["Statistics"] = new[]
             {
                 BurstKernel.PerThread<ReduceStatistics>("ReduceStatistics", Kernels.Statistics.Threads),

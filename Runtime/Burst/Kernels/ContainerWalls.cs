@@ -1,4 +1,5 @@
 using Rill.Sph.Core;
+using Unity.Collections;
 using Unity.Mathematics;
 using static Unity.Mathematics.math;
 
@@ -11,19 +12,19 @@ namespace Rill.Sph.Kernels
         public float volume, flux;
 
         /// <summary>SampleColliders: the colliders alone (Dfsph takes the container as mirrors).</summary>
-        public static BoundarySample OfColliders(in FluidConstants c)
+        public static BoundarySample OfColliders(in FluidConstants c, NativeArray<float4> colliders, NativeArray<float> distances, float3 x)
         {
             var b = BoundarySum.Empty();
-            b.AddColliders(c);
+            Colliders.Add(ref b, c, colliders, distances, x);
             return b.Finish();
         }
 
         /// <summary>SampleBoundaries: the container's walls as integrals and every collider (Wcsph).</summary>
-        public static BoundarySample OfBoundaries(in FluidConstants c, float3 x)
+        public static BoundarySample OfBoundaries(in FluidConstants c, NativeArray<float4> colliders, NativeArray<float> distances, float3 x)
         {
             var b = BoundarySum.Empty();
             b.AddContainer(c, x);
-            b.AddColliders(c);
+            Colliders.Add(ref b, c, colliders, distances, x);
             return b.Finish();
         }
     }
@@ -89,8 +90,9 @@ namespace Rill.Sph.Kernels
             AddWall(c, c.BoxMax.Z - x.z, float3(0, 0, -1), 0);
         }
 
-        /// <summary>Boundaries/Colliders.hlsl has no CPU port yet: a scene with colliders fails here, loudly.</summary>
-        public void AddColliders(in FluidConstants c) => Integrate.RequireNoColliders(c);
+        public float Outside => outside;
+        public float3 OutsideGradient => outsideGradient;
+        public float3 ContactGradient => contactGradient;
 
         public BoundarySample Finish() => new BoundarySample
         {

@@ -181,7 +181,8 @@ namespace Rill.Sph.Kernels
         public DfsphConstants DfsphConstants;
         public uint NeighbourListWords;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
-        [ReadOnly] public NativeArray<float4> SortedPositions;
+        [ReadOnly] public NativeArray<float4> SortedPositions, Colliders;
+        [ReadOnly] public NativeArray<float> ColliderDistances;
         public NativeArray<float> Densities, FluidDensities, Factors, DivergenceFactors;
         public NativeArray<float4> BoundaryTerms;
 
@@ -192,7 +193,7 @@ namespace Rill.Sph.Kernels
             if (i >= particles) return;
 
             float3 xi = SortedPositions[thread].xyz;
-            BoundarySample wall = BoundarySample.OfColliders(c);
+            BoundarySample wall = BoundarySample.OfColliders(c, Colliders, ColliderDistances, xi);
             Mirrors m = Mirrors.At(c, xi);
 
             var body = new Dfsph.Density

@@ -1,7 +1,6 @@
 // The fields are the kernel's resources, set by name by BurstBinding when it is dispatched.
 #pragma warning disable CS0649
 
-using System;
 using Rill.Sph.Core;
 using Unity.Burst;
 using Unity.Collections;
@@ -11,12 +10,12 @@ using static Unity.Mathematics.math;
 
 namespace Rill.Sph.Kernels
 {
-    // Shaders/Time/Integrate.compute on the CPU, the container's clamp and contact; the colliders' are not ported yet.
+    // Shaders/Time/Integrate.compute on the CPU.
     static class Integrate
     {
         public const int Threads = 128;
         const float SprayDensity = 0.9f;
-        const uint Clamped = 1u;
+        const uint Clamped = 1u, InCollider = 2u;
 
         static bool Collide(in FluidConstants c, ref float x, ref float v, float lo, float hi)
         {
@@ -35,26 +34,23 @@ namespace Rill.Sph.Kernels
             return false;
         }
 
-        public static uint Clamp(in FluidConstants c, ref float3 x, ref float3 v)
+        public static uint Clamp(in FluidConstants c, NativeArray<float4> colliders, NativeArray<float> distances, ref float3 x, ref float3 v)
         {
-            RequireNoColliders(c);
+            bool inCollider = false;
+            if (c.ColliderCount > 0)
+                inCollider = Colliders.Collide(c, colliders, distances, ref x, ref v);
             bool caught = Collide(c, ref x.x, ref v.x, c.BoxMin.X, c.BoxMax.X);
             caught = Collide(c, ref x.y, ref v.y, c.BoxMin.Y, c.BoxMax.Y) || caught;
             caught = Collide(c, ref x.z, ref v.z, c.BoxMin.Z, c.BoxMax.Z) || caught;
-            return caught ? Clamped : 0u;
+            return inCollider ? Clamped | InCollider : caught ? Clamped : 0u;
         }
 
-        /// <summary>Colliders.hlsl has no CPU port yet: a scene with colliders must not run here as if they were not there.</summary>
-        public static void RequireNoColliders(in FluidConstants c)
-        {
-            if (c.ColliderCount > 0)
-                throw new NotSupportedException($"{c.ColliderCount} colliders: Boundaries/Colliders.hlsl has no CPU port yet");
-        }
-
-        public static void CountCatch(in FluidConstants c, NativeArray<uint> penetrations, float density)
+        public static void CountCatch(in FluidConstants c, NativeArray<uint> penetrations, uint clamped, float density)
         {
             uint spray = density >= SprayDensity * c.RestDensity ? 0u : 1u;
             Hlsl.InterlockedAdd(penetrations, spray, 1u);
+            if ((clamped & InCollider) != 0)
+                Hlsl.InterlockedAdd(penetrations, 2 + spray, 1u);
         }
 
         public static float ContactWithFaces(in FluidConstants c, float x, float v, float lo, float hi, float dt)
@@ -69,14 +65,15 @@ namespace Rill.Sph.Kernels
     {
         public static void Run(int i, float dt, in FluidConstants c, NativeArray<float4> sortedPositions, NativeArray<float4> sortedVelocities,
             NativeArray<uint> sortedIds, NativeArray<float> densities, NativeArray<float4> forces,
-            NativeArray<float4> positions, NativeArray<float4> velocities, NativeArray<uint> ids, NativeArray<uint> penetrations)
+            NativeArray<float4> positions, NativeArray<float4> velocities, NativeArray<uint> ids, NativeArray<uint> penetrations,
+            NativeArray<float4> colliders, NativeArray<float> distances)
         {
             float3 a = forces[i].xyz / densities[i] + Hlsl.xyz(c.Gravity);
             float3 v = sortedVelocities[i].xyz + a * dt;
             float3 x = sortedPositions[i].xyz + v * dt;
-            uint clamped = Integrate.Clamp(c, ref x, ref v);
+            uint clamped = Integrate.Clamp(c, colliders, distances, ref x, ref v);
             if (clamped != 0)
-                Integrate.CountCatch(c, penetrations, densities[i]);
+                Integrate.CountCatch(c, penetrations, clamped, densities[i]);
             positions[i] = new float4(x, sortedPositions[i].w);
             velocities[i] = new float4(v, sortedVelocities[i].w);
             ids[i] = sortedIds[i];
@@ -89,7 +86,8 @@ namespace Rill.Sph.Kernels
         public FluidConstants FluidConstants;
         [ReadOnly] public NativeArray<uint> LiveCount, SortedIds;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, Forces;
-        [ReadOnly] public NativeArray<float> Densities;
+        [ReadOnly] public NativeArray<float> Densities, ColliderDistances;
+        [ReadOnly] public NativeArray<float4> Colliders;
         public NativeArray<float4> Positions, Velocities;
         public NativeArray<uint> Ids;
         [NativeDisableParallelForRestriction] public NativeArray<uint> Penetrations;
@@ -97,7 +95,7 @@ namespace Rill.Sph.Kernels
         public void Execute(int i)
         {
             if (i >= LiveCount[0]) return;
-            Advance.Run(i, FluidConstants.TimeStep, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations);
+            Advance.Run(i, FluidConstants.TimeStep, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations, Colliders, ColliderDistances);
         }
     }
 
@@ -107,7 +105,8 @@ namespace Rill.Sph.Kernels
         public FluidConstants FluidConstants;
         [ReadOnly] public NativeArray<uint> LiveCount, SortedIds;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, Forces, StepClock;
-        [ReadOnly] public NativeArray<float> Densities;
+        [ReadOnly] public NativeArray<float> Densities, ColliderDistances;
+        [ReadOnly] public NativeArray<float4> Colliders;
         public NativeArray<float4> Positions, Velocities;
         public NativeArray<uint> Ids;
         [NativeDisableParallelForRestriction] public NativeArray<uint> Penetrations;
@@ -115,7 +114,7 @@ namespace Rill.Sph.Kernels
         public void Execute(int i)
         {
             if (i >= LiveCount[0]) return;
-            Advance.Run(i, StepClock[0].x, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations);
+            Advance.Run(i, StepClock[0].x, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations, Colliders, ColliderDistances);
         }
     }
 
@@ -125,7 +124,8 @@ namespace Rill.Sph.Kernels
         public FluidConstants FluidConstants;
         [ReadOnly] public NativeArray<uint> LiveCount, SortedIds;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, StepClock;
-        [ReadOnly] public NativeArray<float> FluidDensities;
+        [ReadOnly] public NativeArray<float> FluidDensities, ColliderDistances;
+        [ReadOnly] public NativeArray<float4> Colliders;
         public NativeArray<float4> Positions, Velocities;
         public NativeArray<uint> Ids;
         [NativeDisableParallelForRestriction] public NativeArray<uint> Penetrations;
@@ -137,14 +137,15 @@ namespace Rill.Sph.Kernels
             float dt = StepClock[0].x;
             float3 x = SortedPositions[i].xyz;
             float3 v = SortedVelocities[i].xyz;
-            Integrate.RequireNoColliders(c);
+            if (c.ColliderCount > 0)
+                v += Kernels.Colliders.Contact(c, Colliders, ColliderDistances, x, v, dt, out _);
             v.x = Integrate.ContactWithFaces(c, x.x, v.x, c.BoxMin.X, c.BoxMax.X, dt);
             v.y = Integrate.ContactWithFaces(c, x.y, v.y, c.BoxMin.Y, c.BoxMax.Y, dt);
             v.z = Integrate.ContactWithFaces(c, x.z, v.z, c.BoxMin.Z, c.BoxMax.Z, dt);
             x += dt * v;
-            uint clamped = Integrate.Clamp(c, ref x, ref v);
+            uint clamped = Integrate.Clamp(c, Colliders, ColliderDistances, ref x, ref v);
             if (clamped != 0)
-                Integrate.CountCatch(c, Penetrations, FluidDensities[i]);
+                Integrate.CountCatch(c, Penetrations, clamped, FluidDensities[i]);
             Positions[i] = new float4(x, SortedPositions[i].w);
             Velocities[i] = new float4(v, SortedVelocities[i].w);
             Ids[i] = SortedIds[i];

@@ -102,7 +102,8 @@ namespace Rill.Sph.Kernels
         public WcsphConstants WcsphConstants;
         public uint NeighbourListWords;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
-        [ReadOnly] public NativeArray<float4> SortedPositions;
+        [ReadOnly] public NativeArray<float4> SortedPositions, Colliders;
+        [ReadOnly] public NativeArray<float> ColliderDistances;
         public NativeArray<float> Densities, Pressures;
         public NativeArray<float4> BoundaryTerms;
 
@@ -127,7 +128,7 @@ namespace Rill.Sph.Kernels
             if (i >= particles) return;
 
             float3 xi = SortedPositions[thread].xyz;
-            BoundarySample wall = BoundarySample.OfBoundaries(c, xi);
+            BoundarySample wall = BoundarySample.OfBoundaries(c, Colliders, ColliderDistances, xi);
             var search = new NeighbourSearch { C = c, CellStarts = CellStarts, NeighbourList = NeighbourList, SortedPositions = SortedPositions, NeighbourListWords = NeighbourListWords, ParticleCount = particles };
             var body = new KernelSum { C = c, SortedPositions = SortedPositions, Xi = xi, Sum = Splines.SplineKernel(c, 0) };
             search.ForEach(i, xi, ref body);

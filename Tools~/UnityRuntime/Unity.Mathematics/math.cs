@@ -26,6 +26,9 @@ namespace Unity.Mathematics
         public static float saturate(float x) => clamp(x, 0.0f, 1.0f);
         public static float clamp(float valueToClamp, float lowerBound, float upperBound) => max(lowerBound, min(upperBound, valueToClamp));
         public static float length(float3 x) => sqrt(dot(x, x));
+        public static float lerp(float x, float y, float s) => x + s * (y - x);
+        public static float3 abs(float3 x) => new float3(abs(x.x), abs(x.y), abs(x.z));
+        public static float3 clamp(float3 valueToClamp, float3 lowerBound, float3 upperBound) => max(lowerBound, min(upperBound, valueToClamp));
         public static float dot(float4 x, float4 y) => x.x * y.x + x.y * y.y + x.z * y.z + x.w * y.w;
         public static float3 cross(float3 x, float3 y) => new float3(x.y * y.z - x.z * y.y, x.z * y.x - x.x * y.z, x.x * y.y - x.y * y.x);
         public static float rsqrt(float x) => 1.0f / sqrt(x);
