@@ -101,9 +101,21 @@ namespace Rill.Sph.Tests.Host
             {
                 FluidScene scene = Tank();
                 scene.Settings.Method = PressureMethod.Wcsph;
-                scene.Settings.Sort = NeighbourSort.Bitonic;
                 return scene;
             })).SetName("{m}(wcsph, bitonic sort, no neighbour list)");
+            yield return new TestCaseData("wcsph fixed step, bitonic drains, over a million cells", (Func<FluidScene>)(() =>
+            {
+                // Past CELLS_PER_RUN SCAN_ITEMS = 524,288 cells the counting sort scans a further level (SumBlockSums).
+                var scene = new FluidScene { Container = new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(1.0f, 0.5f, 0.5f)), Jitter = 0.1f, Seed = 3 };
+                scene.Settings = FluidSettings.Water(0.005f);
+                scene.Settings.Method = PressureMethod.Wcsph;
+                scene.Settings.AdaptiveTimeStep = false;
+                scene.Settings.TimeStep = 1e-4f;
+                scene.Blocks.Add(new FluidBlock(new Box(System.Numerics.Vector3.Zero, new System.Numerics.Vector3(0.04f, 0.05f, 0.04f))));
+                scene.Colliders.Add(FluidCollider.Sphere(new System.Numerics.Vector3(0.06f, 0.02f, 0.02f), 0.015f).Moving(new System.Numerics.Vector3(-0.3f, 0, 0)));
+                scene.Drains.Add(Drain.Sphere(new System.Numerics.Vector3(0.0f, 0.0f, 0.0f), 0.012f));
+                return scene;
+            })).SetName("{m}(wcsph, fixed step, moving collider, drains, over a million cells)");
             yield return new TestCaseData("muller2003 emitters drains", (Func<FluidScene>)(() =>
             {
                 FluidScene scene = Tank();
@@ -137,13 +149,20 @@ namespace Rill.Sph.Tests.Host
             using (var solver = new FluidSolver(lockstep, scene))
             {
                 solver.ListNeighbours = !name.Contains("no list");
+                // Frames of a few substeps: each dispatch copies every buffer it binds, twice.
+                solver.MaxSubstepsPerFrame = 4;
                 solver.Step(3);
+                // The counting sort's substeps, then the bitonic sort's.
+                if (name.Contains("bitonic")) solver.ApplySettings(WithSort(solver.Settings, NeighbourSort.Bitonic));
                 solver.RequestSummary();
                 solver.Advance(1 / 60.0);
                 solver.Advance(1 / 60.0);
                 solver.ReadState();
                 solver.CountNeighbours();
                 solver.CountListedNeighbours();
+                using IComputeBuffer draw = lockstep.CreateBuffer(ComputeBufferKind.IndirectArguments, 1, 20);
+                solver.WriteDrawArguments(draw, 0, 24);
+                solver.Synchronize();
             }
             foreach (var (kernel, d) in lockstep.Differences.OrderBy(k => k.Key, StringComparer.Ordinal))
                 TestContext.Progress.WriteLine($"{kernel,-40} {d.Dispatches,4} dispatches, largest difference {d.Largest:0.###e+0} {d.Where}");
@@ -151,6 +170,12 @@ namespace Rill.Sph.Tests.Host
             Assert.That(lockstep.Differences, Is.Not.Empty);
             foreach (var (kernel, d) in lockstep.Differences)
                 Assert.That(d.Largest, Is.LessThanOrEqualTo(Amplifying.TryGetValue(kernel, out double tolerance) ? tolerance : 1e-5), $"{kernel}: {d.Where}");
+        }
+
+        static FluidSettings WithSort(FluidSettings settings, NeighbourSort sort)
+        {
+            settings.Sort = sort;
+            return settings;
         }
 
         // One substep and several: every particle's state on the CPU device within 1e-5 of Vulkan's, each quantity

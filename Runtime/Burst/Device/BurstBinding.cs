@@ -37,8 +37,8 @@ namespace Rill.Sph
                         if (!buffers.TryGetValue(field.Name, out BurstComputeBuffer buffer))
                             throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Name} is not set (SetBuffer binds per kernel)");
                         Type element = field.FieldType.GetGenericArguments()[0];
-                        if (buffer.Bytes.Length % SizeOf(element) != 0)
-                            throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Name} of {buffer.Count} x {buffer.Stride} bytes is not a whole number of {element.Name}");
+                        if (buffer.Stride != SizeOf(element))
+                            throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Name} has stride {buffer.Stride} but the kernel reads elements of {SizeOf(element)} bytes ({element.Name})");
                         field.SetValue(job, view.Invoke(buffer.Bytes, new object[] { 1 }));
                         break;
                     case Role.Constants:
