@@ -125,9 +125,10 @@ namespace Rill.Sph.Tests.Host
                 scene.Settings.TimeStep = (float)Math.Min(scene.Settings.TimeStep, 0.9 * scene.Settings.StableTimeStep);
                 scene.Emitters.Add(Emitter.Box(new System.Numerics.Vector3(0.15f, 0.15f, 0.06f), new System.Numerics.Vector3(0.04f, 0.04f, 0.04f), new System.Numerics.Vector3(0, -0.5f, 0), 250f, 0));
                 scene.Drains.Add(Drain.Sphere(new System.Numerics.Vector3(0.02f, 0.02f, 0.02f), 0.03f));
+                scene.Colliders.Add(FluidCollider.Box(new System.Numerics.Vector3(0.16f, 0.03f, 0.06f), new System.Numerics.Vector3(0.02f, 0.02f, 0.02f)).Moving(new System.Numerics.Vector3(-0.4f, 0, 0)));
                 scene.Capacity = 600;
                 return scene;
-            })).SetName("{m}(muller2003, emitters and drains)");
+            })).SetName("{m}(muller2003, emitters, drains and a moving collider)");
         }
 
         // Every output within 1e-5 of its buffer's largest magnitude, but two that amplify the last bits of a density (the
