@@ -312,8 +312,8 @@ namespace Rill.Sph.Core
             return 2 / rho * e * (1 + a) / (1 + a * e * e);
         }
 
-        /// <summary>The Jacobi share of particle i: omega min(1, rho0 / rho~_i), as a packing denser than the lattice needs (LocalRelaxation of Dfsph.compute).</summary>
-        double LocalRelaxation(int i) => relaxation * Math.Min(1, 1 / volumes[i]);
+        /// <summary>The Jacobi share of particle i: omega min(1, rho0 / rho_i) by the fluid's own density, as a packing denser than the lattice needs (LocalRelaxation of Dfsph.compute).</summary>
+        double LocalRelaxation(int i) => relaxation * Math.Min(1, 1 / fluidVolumes[i]);
 
         /// <summary>
         /// The residual of a projected solve at pressure kappa: |error| where kappa &gt; 0, max(error, 0) where it is 0

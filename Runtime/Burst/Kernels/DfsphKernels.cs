@@ -16,7 +16,11 @@ namespace Rill.Sph.Kernels
     {
         public const int Threads = 128, FinishThreads = 256, MaxGroups = 32768;
         public const uint DivergenceSolve = 0, DensitySolve = 1;
-        public const float MaxStepDecompression = 0.1f, WarmStartSlack = 0.01f;
+        public const float MaxDecompressionRate = 25f, WarmStartSlack = 0.01f;
+
+        /// <summary>LocalRelaxation: the Jacobi share of a particle packed tighter than the lattice, by its fluid's own density.</summary>
+        public static float LocalRelaxation(in FluidConstants c, in DfsphConstants k, float fluidDensity) =>
+            k.Relaxation * min(1.0f, c.RestDensity / fluidDensity);
 
         public static void SetRounds(bool go, uint particles, uint roundSlot, NativeArray<uint> dispatchArguments)
         {
@@ -373,8 +377,8 @@ namespace Rill.Sph.Kernels
         public static unsafe void Run(uint solve, int group, in FluidConstants c, in DfsphConstants k, uint words,
             NativeArray<uint> liveCount, NativeArray<uint> cellStarts, NativeArray<uint> neighbourList,
             NativeArray<float4> sortedPositions, NativeArray<float4> sortedVelocities, NativeArray<float4> boundaryTerms,
-            NativeArray<float> densities, NativeArray<float> factors, NativeArray<float4> stepClock, NativeArray<uint4> solveStates,
-            NativeArray<float> corrections, NativeArray<float> residualSums)
+            NativeArray<float> densities, NativeArray<float> fluidDensities, NativeArray<float> factors, NativeArray<float4> stepClock,
+            NativeArray<uint4> solveStates, NativeArray<float> corrections, NativeArray<float> residualSums)
         {
             uint particles = liveCount[0];
             NeighbourSearch search = Dfsph.Search(c, cellStarts, neighbourList, sortedPositions, words, particles);
@@ -389,22 +393,23 @@ namespace Rill.Sph.Kernels
                     float rate = Dfsph.CompressionRate(i, search, sortedVelocities, boundaryTerms);
                     float weight = Dfsph.ChebyshevWeight(k, solveStates[(int)solve].x);
                     float last = corrections[n];
+                    float relaxation = Dfsph.LocalRelaxation(c, k, fluidDensities[n]);
                     if (solve == Dfsph.DivergenceSolve)
                     {
                         float factor = factors[n];
                         float pressure = sortedVelocities[n].w;
                         if (factor > 0)
                             residual = Dfsph.Complementarity(rate, pressure);
-                        corrections[n] = max(weight * k.Relaxation * rate * factor + (weight - 1) * last, -pressure);
+                        corrections[n] = max(weight * relaxation * rate * factor + (weight - 1) * last, -pressure);
                     }
                     else
                     {
                         float dt = stepClock[0].x;
                         float volume = densities[n] / c.RestDensity;
-                        float error = volume + dt * rate - max(1.0f, volume - Dfsph.MaxStepDecompression);
+                        float error = volume + dt * rate - max(1.0f, volume - Dfsph.MaxDecompressionRate * dt);
                         float pressure = sortedPositions[n].w;
                         residual = Dfsph.Complementarity(error, pressure);
-                        corrections[n] = max(weight * k.Relaxation * error * factors[n] / (dt * dt) + (weight - 1) * last, -pressure);
+                        corrections[n] = max(weight * relaxation * error * factors[n] / (dt * dt) + (weight - 1) * last, -pressure);
                     }
                 }
                 partialSums[thread] = residual;
@@ -424,12 +429,12 @@ namespace Rill.Sph.Kernels
         public uint NeighbourListWords;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, BoundaryTerms, StepClock;
-        [ReadOnly] public NativeArray<float> Densities, DivergenceFactors;
+        [ReadOnly] public NativeArray<float> Densities, FluidDensities, DivergenceFactors;
         [ReadOnly] public NativeArray<uint4> SolveStates;
         [NativeDisableParallelForRestriction] public NativeArray<float> Corrections, ResidualSums;
 
         public void Execute(int group) => Residual.Run(Dfsph.DivergenceSolve, group, FluidConstants, DfsphConstants, NeighbourListWords,
-            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, DivergenceFactors, StepClock,
+            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, FluidDensities, DivergenceFactors, StepClock,
             SolveStates, Corrections, ResidualSums);
     }
 
@@ -441,12 +446,12 @@ namespace Rill.Sph.Kernels
         public uint NeighbourListWords;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, BoundaryTerms, StepClock;
-        [ReadOnly] public NativeArray<float> Densities, Factors;
+        [ReadOnly] public NativeArray<float> Densities, FluidDensities, Factors;
         [ReadOnly] public NativeArray<uint4> SolveStates;
         [NativeDisableParallelForRestriction] public NativeArray<float> Corrections, ResidualSums;
 
         public void Execute(int group) => Residual.Run(Dfsph.DensitySolve, group, FluidConstants, DfsphConstants, NeighbourListWords,
-            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, Factors, StepClock,
+            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, FluidDensities, Factors, StepClock,
             SolveStates, Corrections, ResidualSums);
     }
 
