@@ -21,12 +21,6 @@ namespace Rill.Sph.Core
         /// <summary>Per collider since the start: the fluid's impulse on it and its angular impulse about its centre (ColliderForces.compute).</summary>
         public readonly Double3[] ColliderImpulses, ColliderAngularImpulses;
 
-        /// <summary>
-        /// The solve removes compression at most this fast, per second (MAX_DECOMPRESSION_RATE of Dfsph.compute): it aims
-        /// at max(1, rho~_i - rate dt), so a particle far over rest density is relaxed over several steps whatever dt is.
-        /// </summary>
-        public const double MaxDecompressionRate = 25;
-
         /// <summary>The warm start of the constant-density solve is kept where rho~* is above 1 minus this (WARM_START_SLACK).</summary>
         public const double WarmStartSlack = 0.01;
 
@@ -312,8 +306,8 @@ namespace Rill.Sph.Core
             return 2 / rho * e * (1 + a) / (1 + a * e * e);
         }
 
-        /// <summary>The Jacobi share of particle i: omega min(1, rho0 / rho_i) by the fluid's own density, as a packing denser than the lattice needs (LocalRelaxation of Dfsph.compute).</summary>
-        double LocalRelaxation(int i) => relaxation * Math.Min(1, 1 / fluidVolumes[i]);
+        /// <summary>The Jacobi share of particle i: omega min(1, FullSharePacking rho0 / rho_i) by the fluid's own density (LocalRelaxation of Dfsph.compute).</summary>
+        double LocalRelaxation(int i) => relaxation * Math.Min(1, DfsphConstants.FullSharePacking / fluidVolumes[i]);
 
         /// <summary>
         /// The residual of a projected solve at pressure kappa: |error| where kappa &gt; 0, max(error, 0) where it is 0
@@ -322,7 +316,7 @@ namespace Rill.Sph.Core
         public static double Complementarity(double error, double kappa) => kappa > 0 ? Math.Abs(error) : Math.Max(error, 0);
 
         // The rate, the residual r_i and the next c_i of either solve: divergence c_i = omega rate_i F_i (0 where sparse),
-        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - MaxDecompressionRate dt); neither below -kappa_i,
+        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - DfsphConstants.MaxDecompressionRate dt); neither below -kappa_i,
         // so the pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
         // Returns the error: dt mean r_i for the divergence solve, mean r_i for density.
         double Residual(double[] kappa, bool divergence, double dt, int round)
@@ -342,7 +336,7 @@ namespace Rill.Sph.Core
                 }
                 else
                 {
-                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - MaxDecompressionRate * dt);
+                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - DfsphConstants.MaxDecompressionRate * dt);
                     next[i] = Math.Max(w * LocalRelaxation(i) * error * factors[i] / (dt * dt) + (w - 1) * corrections[i], -kappa[i]);
                     sum += Complementarity(error, kappa[i]);
                 }

@@ -128,7 +128,7 @@ namespace Rill.Sph.Tests.Host
             using var solver = new FluidSolver(Gpu.Device, scene);
             solver.Step(20);
             ParticleState state = solver.ReadState();
-            double bound = DfsphReference.MaxDecompressionRate * scene.Settings.SmoothingRadius;
+            double bound = DfsphConstants.MaxDecompressionRate * scene.Settings.SmoothingRadius;
             TestContext.Progress.WriteLine($"0.9 spacing, 0.05 ms steps: fastest {Fastest(state):0.000} m/s against rate x h = {bound:0.###} m/s");
             Assert.That(Fastest(state), Is.LessThan(bound));
         }

@@ -16,11 +16,11 @@ namespace Rill.Sph.Kernels
     {
         public const int Threads = 128, FinishThreads = 256, MaxGroups = 32768;
         public const uint DivergenceSolve = 0, DensitySolve = 1;
-        public const float MaxDecompressionRate = 25f, WarmStartSlack = 0.01f;
+        public const float WarmStartSlack = 0.01f;
 
         /// <summary>LocalRelaxation: the Jacobi share of a particle packed tighter than the lattice, by its fluid's own density.</summary>
         public static float LocalRelaxation(in FluidConstants c, in DfsphConstants k, float fluidDensity) =>
-            k.Relaxation * min(1.0f, c.RestDensity / fluidDensity);
+            k.Relaxation * min(1.0f, (float)DfsphConstants.FullSharePacking * c.RestDensity / fluidDensity);
 
         public static void SetRounds(bool go, uint particles, uint roundSlot, NativeArray<uint> dispatchArguments)
         {
@@ -406,7 +406,7 @@ namespace Rill.Sph.Kernels
                     {
                         float dt = stepClock[0].x;
                         float volume = densities[n] / c.RestDensity;
-                        float error = volume + dt * rate - max(1.0f, volume - Dfsph.MaxDecompressionRate * dt);
+                        float error = volume + dt * rate - max(1.0f, volume - (float)DfsphConstants.MaxDecompressionRate * dt);
                         float pressure = sortedPositions[n].w;
                         residual = Dfsph.Complementarity(error, pressure);
                         corrections[n] = max(weight * relaxation * error * factors[n] / (dt * dt) + (weight - 1) * last, -pressure);

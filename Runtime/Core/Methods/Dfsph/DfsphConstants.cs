@@ -31,6 +31,18 @@ namespace Rill.Sph.Core
         /// </summary>
         public const double RelaxationMargin = 1.4;
 
+        /// <summary>
+        /// MAX_DECOMPRESSION_RATE: how fast (per second) the constant-density solve takes compression back, so at most this
+        /// times dt in a substep (methods.md, "Decompression at a rate").
+        /// </summary>
+        public const double MaxDecompressionRate = 25;
+
+        /// <summary>
+        /// FULL_SHARE_PACKING: up to this fluid density (in rho0) a particle takes the lattice's omega, above it omega times
+        /// this over its density (methods.md, "Relaxation follows the packing").
+        /// </summary>
+        public const double FullSharePacking = 1.2;
+
         static double boundRatio = double.NaN, bound;
 
         /// <summary>omega for h = ratio s (RelaxationMargin); the last ratio's bound is kept, so ApplySettings pays nothing.</summary>
