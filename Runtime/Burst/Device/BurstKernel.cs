@@ -38,6 +38,13 @@ namespace Rill.Sph
         public static BurstKernel PerGroupOf<T>(string name, int threads) where T : struct, IJobParallelFor
             => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => ((T)job).Schedule(n, 1, after));
 
+        /// <summary>
+        /// A kernel with group-shared memory whose entry point fixes what its twins share (e.g. which solve, as
+        /// ComputeDivergenceResidual and ComputeDensityResidual call one function in Dfsph.compute): setup fills it.
+        /// </summary>
+        public static BurstKernel PerGroupOf<T>(string name, int threads, Func<T, T> setup) where T : struct, IJobParallelFor
+            => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => setup((T)job).Schedule(n, 1, after));
+
         public JobHandle Schedule(object job, int groups, JobHandle after)
             => schedule(job, PerGroup ? groups : groups * ThreadGroupSizeX, after);
     }

@@ -421,38 +421,25 @@ namespace Rill.Sph.Kernels
         }
     }
 
+    /// <summary>ComputeDivergenceResidual and ComputeDensityResidual: Solve is fixed per entry point (BurstKernels), as in Dfsph.compute.</summary>
     [BurstCompile]
-    struct ComputeDivergenceResidual : IJobParallelFor
+    struct ComputeResidual : IJobParallelFor
     {
         public FluidConstants FluidConstants;
         public DfsphConstants DfsphConstants;
         public uint NeighbourListWords;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
         [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, BoundaryTerms, StepClock;
-        [ReadOnly] public NativeArray<float> Densities, FluidDensities, DivergenceFactors;
+        [ReadOnly] public NativeArray<float> Densities, FluidDensities, Factors, DivergenceFactors;
         [ReadOnly] public NativeArray<uint4> SolveStates;
         [NativeDisableParallelForRestriction] public NativeArray<float> Corrections, ResidualSums;
+        public uint Solve;
 
-        public void Execute(int group) => Residual.Run(Dfsph.DivergenceSolve, group, FluidConstants, DfsphConstants, NeighbourListWords,
-            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, FluidDensities, DivergenceFactors, StepClock,
-            SolveStates, Corrections, ResidualSums);
-    }
+        public ComputeResidual For(uint solve) { Solve = solve; return this; }
 
-    [BurstCompile]
-    struct ComputeDensityResidual : IJobParallelFor
-    {
-        public FluidConstants FluidConstants;
-        public DfsphConstants DfsphConstants;
-        public uint NeighbourListWords;
-        [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
-        [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, BoundaryTerms, StepClock;
-        [ReadOnly] public NativeArray<float> Densities, FluidDensities, Factors;
-        [ReadOnly] public NativeArray<uint4> SolveStates;
-        [NativeDisableParallelForRestriction] public NativeArray<float> Corrections, ResidualSums;
-
-        public void Execute(int group) => Residual.Run(Dfsph.DensitySolve, group, FluidConstants, DfsphConstants, NeighbourListWords,
-            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, FluidDensities, Factors, StepClock,
-            SolveStates, Corrections, ResidualSums);
+        public void Execute(int group) => Residual.Run(Solve, group, FluidConstants, DfsphConstants, NeighbourListWords,
+            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, FluidDensities,
+            Solve == Dfsph.DivergenceSolve ? DivergenceFactors : Factors, StepClock, SolveStates, Corrections, ResidualSums);
     }
 
     /// <summary>FinishIteration of both solves: one group of FinishThreads.</summary>
@@ -510,8 +497,9 @@ namespace Rill.Sph.Kernels
         }
     }
 
+    /// <summary>FinishDivergenceIteration and FinishDensityIteration: Solve is fixed per entry point (BurstKernels), as in Dfsph.compute.</summary>
     [BurstCompile]
-    struct FinishDivergenceIteration : IJobParallelFor
+    struct FinishIteration : IJobParallelFor
     {
         public DfsphConstants DfsphConstants;
         public uint RoundSlot, PlannedRounds;
@@ -520,22 +508,11 @@ namespace Rill.Sph.Kernels
         [ReadOnly] public NativeArray<float4> StepClock;
         [NativeDisableParallelForRestriction] public NativeArray<uint4> SolveStates, SolveStats;
         [NativeDisableParallelForRestriction] public NativeArray<uint> DispatchArguments;
+        public uint Solve;
 
-        public void Execute(int group) => Finish.Run(Dfsph.DivergenceSolve, DfsphConstants, RoundSlot, PlannedRounds, LiveCount, ResidualSums, StepClock, SolveStates, SolveStats, DispatchArguments);
-    }
+        public FinishIteration For(uint solve) { Solve = solve; return this; }
 
-    [BurstCompile]
-    struct FinishDensityIteration : IJobParallelFor
-    {
-        public DfsphConstants DfsphConstants;
-        public uint RoundSlot, PlannedRounds;
-        [ReadOnly] public NativeArray<uint> LiveCount;
-        [ReadOnly] public NativeArray<float> ResidualSums;
-        [ReadOnly] public NativeArray<float4> StepClock;
-        [NativeDisableParallelForRestriction] public NativeArray<uint4> SolveStates, SolveStats;
-        [NativeDisableParallelForRestriction] public NativeArray<uint> DispatchArguments;
-
-        public void Execute(int group) => Finish.Run(Dfsph.DensitySolve, DfsphConstants, RoundSlot, PlannedRounds, LiveCount, ResidualSums, StepClock, SolveStates, SolveStats, DispatchArguments);
+        public void Execute(int group) => Finish.Run(Solve, DfsphConstants, RoundSlot, PlannedRounds, LiveCount, ResidualSums, StepClock, SolveStates, SolveStats, DispatchArguments);
     }
 
     [BurstCompile]
