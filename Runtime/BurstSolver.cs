@@ -1,35 +1,35 @@
-using System;
-using System.Collections.Generic;
 using Rill.Sph.Core;
 using UnityEngine;
 
 namespace Rill.Sph
 {
     /// <summary>
-    /// The Burst solver, with its particles copied to GraphicsBuffers for drawing when there is a graphics device. Its
-    /// frames run on the CPU: the substeps of the clock's own dt until the frame's time is simulated, at most
-    /// MaxSubstepsPerFrame (the rest given up), each frame's report ready at once.
+    /// FluidSolver on the CPU (BurstComputeDevice). Where there is a graphics device, each frame copies the particles
+    /// and the draw arguments into GraphicsBuffers for the renderer; without one (WebGL, -nographics) it runs undrawn.
     /// </summary>
-    sealed class BurstSolver : IFluidSolver
+    sealed class BurstSolver : DeviceSolver
     {
-        const int Float4 = 16;
-        readonly BurstFluidSolver solver;
-        readonly uint[] drawValues = new uint[5];
-        FrameReport latest;
-        double givenUp;
-        bool summaryWanted;
+        const int Float4 = 16, DrawArgumentCount = 5;
+        readonly System.Numerics.Vector4[] positions, velocities;
+        readonly uint[] drawValues = new uint[DrawArgumentCount];
+        // The CPU device's copy of the draw arguments, which FluidSolver writes from the live count.
+        readonly IComputeBuffer drawArguments;
 
-        public BurstSolver(FluidScene scene)
+        public BurstSolver(FluidScene scene) : this(new BurstComputeDevice(), scene) { }
+
+        BurstSolver(BurstComputeDevice device, FluidScene scene) : base(device, scene)
         {
-            solver = new BurstFluidSolver(scene);
-            // FluidRenderer reads StructuredBuffers in its vertex shader, which needs compute support;
-            // without it (WebGL, -nographics) the Burst solver still runs, undrawn.
-            if (!FluidRenderer.CanDraw)
-                return;
             try
             {
-                PositionBuffer = new GraphicsBuffer(GraphicsBuffer.Target.Structured, solver.ParticleCount, Float4);
-                VelocityBuffer = new GraphicsBuffer(GraphicsBuffer.Target.Structured, solver.ParticleCount, Float4);
+                drawArguments = device.CreateBuffer(ComputeBufferKind.Structured, DrawArgumentCount, sizeof(uint));
+                // FluidRenderer reads StructuredBuffers in its vertex shader, which needs compute support.
+                if (!FluidRenderer.CanDraw)
+                    return;
+                int capacity = solver.Positions.Count;
+                positions = new System.Numerics.Vector4[capacity];
+                velocities = new System.Numerics.Vector4[capacity];
+                PositionBuffer = new GraphicsBuffer(GraphicsBuffer.Target.Structured, capacity, Float4);
+                VelocityBuffer = new GraphicsBuffer(GraphicsBuffer.Target.Structured, capacity, Float4);
                 Upload();
             }
             catch
@@ -39,83 +39,36 @@ namespace Rill.Sph
             }
         }
 
-        public string Name => $"Burst: {SystemInfo.processorCount} CPU threads";
-        public int ParticleCount => solver.ParticleCount;
-        public int MaxSubstepsPerFrame { private get; set; } = 32;
-        public void ApplySettings(FluidSettings settings) => solver.ApplySettings(settings);
-        public FrameReport LatestReport => latest;
-        public void RequestSummary() => summaryWanted = true;
+        public override string Name => "Burst: " + solver.DeviceName;
+        public override GraphicsBuffer PositionBuffer { get; }
+        public override GraphicsBuffer VelocityBuffer { get; }
 
-        public void Advance(double gameSeconds)
+        public override void Advance(double gameSeconds)
         {
-            if (gameSeconds <= 0) return;
-            double start = solver.SimulatedTime, end = start + gameSeconds;
-            int substeps = 0;
-            while (solver.SimulatedTime < end - 1e-9 && substeps < MaxSubstepsPerFrame)
-            {
-                solver.Step();
-                substeps++;
-            }
-            givenUp += Math.Max(end - solver.SimulatedTime, 0);
+            base.Advance(gameSeconds);
             Upload();
-            latest = new FrameReport
-            {
-                Frame = (latest?.Frame ?? 0) + 1,
-                Length = gameSeconds,
-                RecordedSubsteps = substeps,
-                Substeps = substeps,
-                Simulated = solver.SimulatedTime - start,
-                Time = solver.SimulatedTime,
-                GivenUp = givenUp,
-                TotalSubsteps = solver.StepCount,
-                LiveCount = solver.ParticleCount,
-                Summary = summaryWanted ? Summarize() : (FluidSummary?)null,
-            };
-            summaryWanted = false;
         }
 
-        FluidSummary Summarize()
+        public override void WriteDrawArguments(GraphicsBuffer arguments, int indexCount, int verticesPerParticle)
         {
-            FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), solver.Settings, solver.Container);
-            return new FluidSummary
-            {
-                Particles = d.Particles, MeanCompression = d.MeanCompression, MaxCompression = d.MaxCompression,
-                MaxSpeed = d.MaxSpeed, KineticEnergy = d.KineticEnergy, BrokenParticles = d.NanCount,
-            };
-        }
-
-        public void WriteDrawArguments(GraphicsBuffer arguments, int indexCount, int verticesPerParticle)
-        {
-            drawValues[0] = indexCount != 0 ? (uint)indexCount : (uint)(verticesPerParticle * solver.ParticleCount);
-            drawValues[1] = indexCount != 0 ? (uint)solver.ParticleCount : 1u;
+            solver.WriteDrawArguments(drawArguments, indexCount, verticesPerParticle);
+            drawArguments.GetData(drawValues);
             arguments.SetData(drawValues);
         }
 
-        // BurstFluidSolver refuses a scene with colliders, so there are none to follow.
-        public void SetColliders(IReadOnlyList<FluidCollider> colliders)
-        {
-            if (colliders.Count > 0)
-                throw new FluidSettingsException(new[] { new SettingsProblem("colliders", $"{colliders.Count} Fluid Obstacles",
-                    "none on the Burst solver; obstacles run on the Compute Shaders backend only") });
-        }
-
-        public void TakeReportedImpulses(System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angularImpulses)
-        {
-            for (int k = 0; k < impulses.Length; k++)
-                impulses[k] = angularImpulses[k] = System.Numerics.Vector3.Zero;
-        }
-        public GraphicsBuffer PositionBuffer { get; }
-        public GraphicsBuffer VelocityBuffer { get; }
-
         void Upload()
         {
-            PositionBuffer?.SetData(solver.Positions);
-            VelocityBuffer?.SetData(solver.Velocities);
+            if (PositionBuffer == null) return;
+            solver.Positions.GetData(positions);
+            solver.Velocities.GetData(velocities);
+            PositionBuffer.SetData(positions);
+            VelocityBuffer.SetData(velocities);
         }
 
-        public void Dispose()
+        public override void Dispose()
         {
-            solver.Dispose();
+            drawArguments?.Dispose();
+            base.Dispose();
             PositionBuffer?.Release();
             VelocityBuffer?.Release();
         }

@@ -7,11 +7,11 @@ namespace Rill.Sph
 {
     public enum FluidBackend
     {
-        /// <summary>Compute shaders where the platform has them, the Burst solver elsewhere.</summary>
+        /// <summary>Compute shaders where the platform has them, the CPU (Burst) elsewhere.</summary>
         Automatic,
         /// <summary>The HLSL kernels of Runtime/Shaders.</summary>
         ComputeShaders,
-        /// <summary>The same equations on the CPU with Burst jobs.</summary>
+        /// <summary>The same kernels on the CPU: FluidSolver on BurstComputeDevice, each kernel a Burst job.</summary>
         Burst,
     }
 
@@ -30,7 +30,7 @@ namespace Rill.Sph
         FrameReport LatestReport { get; }
         /// <summary>Asks for the next frame's report to carry a FluidSummary.</summary>
         void RequestSummary();
-        /// <summary>Replaces the colliders (FluidSolver.SetColliders); the Burst solver takes none.</summary>
+        /// <summary>Replaces the colliders (FluidSolver.SetColliders).</summary>
         void SetColliders(IReadOnlyList<FluidCollider> colliders);
         /// <summary>The fluid's impulses on the colliders over the frames reported since the last call (FluidSolver.TakeReportedImpulses).</summary>
         void TakeReportedImpulses(System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angularImpulses);

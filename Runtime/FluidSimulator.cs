@@ -39,7 +39,7 @@ namespace Rill.Sph
         [Tooltip("Seed of the jitter: the same seed gives the same start.")]
         [SerializeField] uint seed = 1;
 
-        [Tooltip("Automatic runs the compute shaders where the platform supports them and the Burst solver elsewhere.")]
+        [Tooltip("Automatic runs the compute shaders where the platform supports them and the same kernels on the CPU (Burst jobs) elsewhere.")]
         [SerializeField] FluidBackend backend = FluidBackend.Automatic;
 
         [Tooltip("Emitters and drains: the most particles alive at once. 0 takes the block plus all the child emitters emit; an emitter that never stops needs a number here and a drain.")]
@@ -302,7 +302,7 @@ namespace Rill.Sph
             if (missing != warnedMissing)
             {
                 warnedMissing = missing;
-                Debug.LogWarning($"Fluid Simulator '{name}': {missing}, so it runs the Burst CPU solver instead of the compute shaders. Reinstall com.rill.sph to restore them.", this);
+                Debug.LogWarning($"Fluid Simulator '{name}': {missing}, so it runs the kernels on the CPU (Burst) instead of the compute shaders. Reinstall com.rill.sph to restore them.", this);
             }
             return FluidBackend.Burst;
         }
@@ -329,12 +329,6 @@ namespace Rill.Sph
                 solver = ChooseBackend() == FluidBackend.ComputeShaders
                     ? new ComputeShaderSolver(scene, RequireShaders())
                     : (IFluidSolver)new BurstSolver(scene);
-            }
-            // The Burst solver refuses emitters and drains: named like any invalid setting.
-            catch (FluidSettingsException e)
-            {
-                Report(e.Problems);
-                return;
             }
             // ArgumentException: Unity refuses a buffer, e.g. one larger than SystemInfo.maxGraphicsBufferSize.
             catch (Exception e) when (e is InvalidOperationException || e is ArgumentException)

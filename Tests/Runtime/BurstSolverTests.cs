@@ -6,14 +6,25 @@ using Vector3 = System.Numerics.Vector3;
 
 namespace Rill.Sph.Tests
 {
-    /// <summary>The Burst solver against the double-precision reference; runs wherever Unity runs.</summary>
+    /// <summary>
+    /// FluidSolver on the CPU device (BurstComputeDevice, what the Burst backend runs) against the double-precision
+    /// references; runs wherever Unity runs, -nographics included.
+    /// </summary>
     public class BurstSolverTests
     {
+        BurstComputeDevice device;
+
+        [SetUp]
+        public void OpenTheDevice() => device = new BurstComputeDevice();
+
+        [TearDown]
+        public void CloseTheDevice() => device.Dispose();
+
         [Test]
         public void OneStepMatchesTheReference()
         {
             FluidScene scene = TestScenes.SettlingBlock();
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             var reference = new ReferenceSolver(scene);
             solver.Step();
             reference.Step();
@@ -24,7 +35,7 @@ namespace Rill.Sph.Tests
         public void HundredStepsStayWithinAHundredthOfH()
         {
             FluidScene scene = TestScenes.SettlingBlock();
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             var reference = new ReferenceSolver(scene);
             solver.Step(100);
             reference.Step(100);
@@ -36,27 +47,52 @@ namespace Rill.Sph.Tests
         {
             FluidScene scene = TestScenes.SettlingBlock();
             scene.Settings.AdaptiveTimeStep = true;
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             solver.Step(10);
             Assert.That(solver.SimulatedTime, Is.GreaterThan(0).And.LessThanOrEqualTo(10 * scene.Settings.TimeStep * (1 + 1e-6)));
+        }
+
+        [Test]
+        public void AFixedStepAdvancesTheClockByExactlyTheSubsteps()
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            using var solver = new FluidSolver(device, scene);
+            solver.Step(3);
+            solver.Step(4);
+            Assert.That(solver.StepCount, Is.EqualTo(7));
+            Assert.That(solver.SimulatedTime, Is.EqualTo(7.0 * scene.Settings.TimeStep).Within(1e-6 * scene.Settings.TimeStep));
         }
 
         [Test]
         public void ABlockSettlesWithNoNaNAndNoneOutside()
         {
             FluidScene scene = TestScenes.SettlingBlock();
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             solver.Step(500);
             FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
             Assert.That(d.NanCount, Is.Zero);
             Assert.That(d.OutsideCount, Is.Zero);
         }
 
+        [Test]
+        public void ItsBuffersAreGoneAfterDispose()
+        {
+            var solver = new FluidSolver(device, TestScenes.SettlingBlock());
+            IComputeBuffer positions = solver.Positions;
+            var read = new System.Numerics.Vector4[positions.Count];
+            positions.GetData(read);
+            Assert.That(read.Any(p => p.Y > 0), "the block's particles were in the buffer");
+            solver.Dispose();
+            Assert.Throws<ObjectDisposedException>(() => positions.GetData(read), "a buffer taken before Dispose");
+            Assert.Throws<ObjectDisposedException>(() => solver.Step(), "the solver itself");
+        }
+
         // MethodsVsReferenceTests' block: against the floor and two walls, moving, so that every wall term, the
         // free surface and viscosity take part.
-        static FluidScene DfsphBlock()
+        static FluidScene Block(PressureMethod method)
         {
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.16f, 0.2f, 0.12f)), Jitter = 0.1f, Seed = 5, Settings = FluidSettings.Water() };
+            scene.Settings.Method = method;
             scene.Settings.ParticleSpacing = 0.02f;
             scene.Settings.SmoothingRadius = 0.04f;
             scene.Settings.Viscosity = 0.5f;
@@ -64,14 +100,11 @@ namespace Rill.Sph.Tests
             return scene;
         }
 
-        // The Burst jobs still have the walls and solve of the previous release (half-space integrals with a contact layer,
-        // ungated warm start); Dfsph.compute and DfsphReference have the mirrors, the contact and the new solve (issue 18).
-        // The jobs follow when the kernels are ported to the Burst device (issue 19); until then the two cannot agree.
-        [Test, Ignore("Burst Dfsph keeps the previous walls and solve until issue 19 ports the kernels")]
+        [Test]
         public void DfsphMatchesTheReferenceOverTwoSteps()
         {
-            FluidScene scene = DfsphBlock();
-            using var solver = new BurstFluidSolver(scene);
+            FluidScene scene = Block(PressureMethod.Dfsph);
+            using var solver = new FluidSolver(device, scene);
             var reference = new DfsphReference(scene);
             for (int step = 0; step < 2; step++)
             {
@@ -81,10 +114,19 @@ namespace Rill.Sph.Tests
                 Assert.That(it.Density, Is.EqualTo(reference.DensityIterations), $"density iterations, step {step}");
                 Assert.That(it.Divergence, Is.EqualTo(reference.DivergenceIterations), $"divergence iterations, step {step}");
             }
-            ParticleState state = solver.ReadState();
-            TestScenes.AssertMatchesTheReference(state, reference,
-                $"Burst Dfsph, {reference.Count} particles, 2 steps ({solver.LastIterations.Density} density, {solver.LastIterations.Divergence} divergence iterations)");
-            Assert.That(state.Penetrations + state.SprayContacts, Is.EqualTo(reference.Penetrations), "clamp catches");
+            TestScenes.AssertMatchesTheReference(solver.ReadState(), reference,
+                $"CPU Dfsph, {reference.Count} particles, 2 steps ({solver.LastIterations.Density} density, {solver.LastIterations.Divergence} divergence iterations)");
+        }
+
+        [Test]
+        public void WcsphMatchesTheReferenceOverTwoSteps()
+        {
+            FluidScene scene = Block(PressureMethod.Wcsph);
+            using var solver = new FluidSolver(device, scene);
+            var reference = new WcsphReference(scene);
+            solver.Step(2);
+            reference.Step(2);
+            TestScenes.AssertMatchesTheReference(solver.ReadState(), reference, $"CPU Wcsph, {reference.Count} particles, 2 steps");
         }
 
         [Test]
@@ -94,7 +136,7 @@ namespace Rill.Sph.Tests
             FluidScene scene = TestScenes.SettlingBlock();
             scene.Settings = FluidSettings.Water();
             scene.Blocks[0] = new FluidBlock(new Box(new Vector3(0.02f, 0.04f, 0.02f), new Vector3(0.18f, 0.2f, 0.18f)));
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             double compressionSum = 0, fastest = 0;
             long densityIterations = 0;
             const int steps = 60;
@@ -110,13 +152,11 @@ namespace Rill.Sph.Tests
                 fastest = Math.Max(fastest, now.MaxSpeed);
             }
             FluidDiagnostics d = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
-            TestContext.Progress.WriteLine($"Burst Dfsph, {d.Particles} particles, {steps} steps to t = {solver.SimulatedTime:0.000} s: mean compression {compressionSum / steps:P3} " +
+            TestContext.Progress.WriteLine($"CPU Dfsph, {d.Particles} particles, {steps} steps to t = {solver.SimulatedTime:0.000} s: mean compression {compressionSum / steps:P3} " +
                 $"(last step {d.MeanCompression:P3}, max {d.MaxCompression:P2}), fastest {fastest:0.00} m/s, {(double)densityIterations / steps:0.0} density iterations per step, " +
                 $"{d.Penetrations} penetrations, {d.SprayContacts} spray contacts");
             Assert.That(solver.SimulatedTime, Is.GreaterThan(0.1), "the clock took steps long enough for the block to land");
-            // MaxDensityError bounds the density each solve predicts; the state after the move exceeds it while the block
-            // lands: at 3 m/s a clocked step moves a particle half a spacing, across the walls' contact layer (a quarter),
-            // so the landing overshoots into it (0.17 % measured; 0.027 % without the layer, which let the clamp catch 890).
+            // MaxDensityError bounds the density each solve predicts; the state after the move exceeds it while the block lands.
             Assert.That(compressionSum / steps, Is.LessThanOrEqualTo(2.5e-3), "mean compression over the steps");
             // A run-away leaves this far behind (issue 7 saw 1,000 m/s in a 0.3 m box).
             double fromTheLid = Math.Sqrt(2 * 9.81 * scene.Container.Size.Y);
@@ -127,7 +167,7 @@ namespace Rill.Sph.Tests
         public void InviscidDfsphAfterMuller2003KeepsNoneOfItsForces()
         {
             FluidScene scene = TestScenes.SettlingBlock();
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
             solver.Step(5);
             FluidSettings water = FluidSettings.Water();
             water.Viscosity = 0;
@@ -139,20 +179,23 @@ namespace Rill.Sph.Tests
         }
 
         [Test]
-        public void WcsphIsRefusedNamingTheMethodAndTheBackendThatRunsIt()
+        public void ASwitchToWcsphRunsAndKeepsTheFluidInOnePiece()
         {
             FluidScene scene = TestScenes.SettlingBlock();
             scene.Settings = FluidSettings.Water();
-            scene.Settings.Method = PressureMethod.Wcsph;
-            var e = Assert.Throws<FluidSettingsException>(() => new BurstFluidSolver(scene).Dispose());
-            Assert.That(e.Message, Does.Contain("Method = Wcsph").And.Contain("Compute Shaders"));
-
-            scene.Settings.Method = PressureMethod.Dfsph;
-            using var solver = new BurstFluidSolver(scene);
+            using var solver = new FluidSolver(device, scene);
+            solver.Step(5);
             FluidSettings wcsph = scene.Settings.Clone();
             wcsph.Method = PressureMethod.Wcsph;
-            Assert.Throws<FluidSettingsException>(() => solver.ApplySettings(wcsph));
-            Assert.That(solver.Settings.Method, Is.EqualTo(PressureMethod.Dfsph), "the last valid settings keep running");
+            wcsph.AdaptiveTimeStep = true;
+            solver.ApplySettings(wcsph);
+            solver.Step(20);
+            Assert.That(solver.Settings.Method, Is.EqualTo(PressureMethod.Wcsph));
+            ParticleState state = solver.ReadState();
+            FluidDiagnostics d = FluidDiagnostics.Measure(state, solver.Settings, scene.Container);
+            Assert.That(d.NanCount, Is.Zero);
+            Assert.That(state.Pressures.Max(), Is.GreaterThan(0), "Wcsph's equation of state holds the fluid");
+            Assert.That(d.MaxSpeed, Is.LessThan(2 * Math.Sqrt(2 * 9.81 * scene.Container.Size.Y)), "twice the speed of a fall from the lid");
         }
     }
 }

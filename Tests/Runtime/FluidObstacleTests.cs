@@ -138,15 +138,15 @@ namespace Rill.Sph.Tests
         }
 
         [Test]
-        public void TheBurstBackendNamesTheObstaclesItCannotRun()
+        public void TheBurstBackendRunsObstacles()
         {
             FluidSimulator simulator = Simulator();
             simulator.Backend = FluidBackend.Burst;
             Obstacle<SphereCollider>(new Vector3(0.3f, -0.3f, 0), Quaternion.identity, Vector3.one, out _).radius = 0.1f;
-            UnityEngine.TestTools.LogAssert.Expect(LogType.Error, new System.Text.RegularExpressions.Regex("Colliders"));
             box.SetActive(true);
-            Assert.That(simulator.IsRunning, Is.False);
-            Assert.That(string.Join("\n", simulator.Problems), Does.Contain("Compute Shaders backend only"));
+            Assert.That(simulator.IsRunning, Is.True);
+            Assert.That(simulator.Problems, Is.Empty);
+            Assert.That(simulator.BackendName, Does.StartWith("Burst"));
         }
     }
 }

@@ -10,11 +10,26 @@ namespace Rill.Sph.Tests
         [Test, Performance]
         public void BurstStep([Values(2048, 8192, 16384)] int particles)
         {
-            using var solver = new BurstFluidSolver(TestScenes.DamBreak(particles));
+            using var device = new BurstComputeDevice();
+            using var solver = new FluidSolver(device, TestScenes.DamBreak(particles));
+            // Step completes its jobs, so each sample is the CPU's time for the substep.
             Measure.Method(() => solver.Step())
                 .WarmupCount(5)
                 .MeasurementCount(20)
                 .SampleGroup(new SampleGroup($"Burst step, {solver.ParticleCount} particles", SampleUnit.Millisecond))
+                .Run();
+        }
+
+        [Test, Performance]
+        public void BurstFrame([Values(2048, 16384)] int particles)
+        {
+            using var device = new BurstComputeDevice();
+            using var solver = new FluidSolver(device, TestScenes.DamBreak(particles));
+            // A 60 Hz frame as the Burst backend runs it; the wait ends when its last job has run.
+            Measure.Method(() => { solver.Advance(1.0 / 60); solver.Synchronize(); })
+                .WarmupCount(5)
+                .MeasurementCount(20)
+                .SampleGroup(new SampleGroup($"Burst frame of 1/60 s, {solver.ParticleCount} particles", SampleUnit.Millisecond))
                 .Run();
         }
 

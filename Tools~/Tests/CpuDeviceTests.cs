@@ -2,9 +2,11 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using System.Text.RegularExpressions;
 using NUnit.Framework;
 using Rill.Sph.Core;
 using Rill.Sph.Host.Vulkan;
+using Rill.Sph.Kernels;
 
 namespace Rill.Sph.Tests.Host
 {
@@ -210,6 +212,75 @@ namespace Rill.Sph.Tests.Host
             Assert.That(velocity, Is.LessThanOrEqualTo(1e-5));
             Assert.That(density, Is.LessThanOrEqualTo(1e-5));
             Assert.That(pressure, Is.LessThanOrEqualTo(pressureTolerance));
+        }
+
+        // 9.81 m/s^2: the sound-speed and velocity limit sets the step; 3e4 m/s^2: the acceleration limit does.
+        [TestCase(-9.81f, 20)]
+        [TestCase(-3e4f, 5)]
+        public void TheAdaptiveClockMatchesVulkan(float gravity, int substeps)
+        {
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings.AdaptiveTimeStep = true;
+            scene.Settings.Gravity = new System.Numerics.Vector3(0, gravity, 0);
+            using var cpu = new BurstComputeDevice();
+            using var onCpu = new FluidSolver(cpu, scene);
+            using var onGpu = new FluidSolver(Gpu.Device, scene);
+            onCpu.Step(substeps);
+            onGpu.Step(substeps);
+            TestContext.Progress.WriteLine($"{substeps} adaptive substeps at g = {gravity} m/s^2: CPU {onCpu.SimulatedTime * 1e3:0.000000} ms, Vulkan {onGpu.SimulatedTime * 1e3:0.000000} ms");
+            Assert.That(onGpu.SimulatedTime, Is.LessThan(substeps * scene.Settings.TimeStep * 0.999), "the scene should make the adaptive step shorter than the fixed one");
+            Assert.That(onCpu.SimulatedTime, Is.EqualTo(onGpu.SimulatedTime).Within(1e-5 * onGpu.SimulatedTime));
+        }
+
+        [Test]
+        public void DfsphTakesTheVulkanSolversStepsAndIterations()
+        {
+            // BurstSolverTests' falling block thrown down and sideways at 2.9 m/s: the CFL condition shortens the steps from
+            // the start, and the landing brings in the wall terms and the clamp.
+            FluidScene scene = TestScenes.SettlingBlock();
+            scene.Settings = FluidSettings.Water();
+            scene.Blocks[0] = new FluidBlock(new Box(new System.Numerics.Vector3(0.02f, 0.04f, 0.02f), new System.Numerics.Vector3(0.18f, 0.2f, 0.18f)), new System.Numerics.Vector3(1.5f, -2.5f, 0));
+            using var cpu = new BurstComputeDevice();
+            using var onCpu = new FluidSolver(cpu, scene);
+            using var onGpu = new FluidSolver(Gpu.Device, scene);
+            const int steps = 40;
+            for (int step = 0; step < steps; step++)
+            {
+                onCpu.Step();
+                onGpu.Step();
+                Assert.That(onCpu.LastIterations.Density, Is.EqualTo(onGpu.LastIterations.Density), $"density iterations, step {step}");
+                Assert.That(onCpu.LastIterations.Divergence, Is.EqualTo(onGpu.LastIterations.Divergence), $"divergence iterations, step {step}");
+            }
+            ParticleState c = onCpu.ReadState(), g = onGpu.ReadState();
+            double gap = Largest(g.Positions, c.Positions, (a, b) => new System.Numerics.Vector3(a.X - b.X, a.Y - b.Y, a.Z - b.Z).Length());
+            double worstPressure = Largest(g.Pressures, c.Pressures, (a, b) => Math.Abs(a - b)), maxPressure = g.Pressures.Max();
+            double h = scene.Settings.SmoothingRadius;
+            (long penetrations, long spray) cpuCatches = onCpu.ClampCatches, gpuCatches = onGpu.ClampCatches;
+            TestContext.Progress.WriteLine($"Dfsph, {c.Count} particles, {steps} steps: CPU {onCpu.SimulatedTime:0.000000} s, Vulkan {onGpu.SimulatedTime:0.000000} s; " +
+                $"positions within {gap / h:E2} h, pressures within {worstPressure / maxPressure:E2} of the largest; " +
+                $"clamp catches {cpuCatches}/{gpuCatches}");
+            Assert.That(onGpu.SimulatedTime, Is.LessThan(steps * scene.Settings.TimeStep * 0.999), "the CFL condition should have shortened some steps");
+            Assert.That(onCpu.SimulatedTime, Is.EqualTo(onGpu.SimulatedTime).Within(1e-5 * onGpu.SimulatedTime));
+            Assert.That(gap, Is.LessThanOrEqualTo(1e-3 * h));
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-3 * maxPressure));
+            Assert.That(cpuCatches.penetrations, Is.EqualTo(gpuCatches.penetrations).Within(0.02 * gpuCatches.penetrations + 1));
+            Assert.That(cpuCatches.spray, Is.EqualTo(gpuCatches.spray).Within(0.02 * gpuCatches.spray + 1));
+        }
+
+        // The constants the ports keep apart from the cbuffers must be the shaders' #defines.
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "MAX_DECOMPRESSION_RATE", Dfsph.MaxDecompressionRate)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "WARM_START_SLACK", Dfsph.WarmStartSlack)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DIVERGENCE_SOLVE", Dfsph.DivergenceSolve)]
+        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DENSITY_SOLVE", Dfsph.DensitySolve)]
+        [TestCase("Runtime/Shaders/Time/Integrate.compute", "SPRAY_DENSITY", Integrate.SprayDensity)]
+        [TestCase("Runtime/Shaders/Boundaries/ContainerWalls.hlsl", "CONTACT_VOLUME", Kernels.BoundarySum.ContactVolume)]
+        [TestCase("Runtime/Shaders/Boundaries/Colliders.hlsl", "MAX_COLLIDERS", FluidCollider.MaxColliders)]
+        public void ThePortsConstantsAreTheShadersDefines(string shader, string define, float value)
+        {
+            string source = File.ReadAllText(Path.Combine(PackageRoot.Path, shader));
+            Match m = Regex.Match(source, $@"^#define\s+{define}\s+([-+0-9.eE]+)u?\s*(//.*)?$", RegexOptions.Multiline);
+            Assert.That(m.Success, $"{shader} defines {define} as a number");
+            Assert.That(value, Is.EqualTo(float.Parse(m.Groups[1].Value, System.Globalization.CultureInfo.InvariantCulture)), $"{define} of {shader}");
         }
 
         static double Largest<T>(T[] a, T[] b, Func<T, T, double> difference)

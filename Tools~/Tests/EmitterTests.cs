@@ -257,12 +257,17 @@ namespace Rill.Sph.Tests.Host
             Assert.DoesNotThrow(() => solver.ApplySettings(viscous));
         }
 
+        /// <summary>The CPU device (the Burst backend's) keeps the same accounts: its emitters and drains are the same kernels.</summary>
         [Test]
-        public void TheBurstSolverRefusesEmittersAndDrains()
+        public void OnTheCpuDeviceTooTheLiveCountIsInitialPlusEmittedMinusDrained()
         {
-            var e = Assert.Throws<FluidSettingsException>(() => new BurstFluidSolver(NozzleOverDrain()));
-            Assert.That(e.Problems.Select(p => p.Parameter), Is.EquivalentTo(new[] { "Emitters", "Drains" }));
-            Assert.That(e.Message, Does.Contain("Compute Shaders backend"));
+            using var cpu = new BurstComputeDevice();
+            EmitterCases.AccountingResult a = EmitterCases.Accounting(cpu, EmitterCases.SmallAccountingSteps / 2, NeighbourSort.Counting);
+            TestContext.Progress.WriteLine($"CPU device: {a.Steps} steps to {a.SimulatedSeconds:0.000} s: {a.Initial} + {a.Emitted} - {a.Drained} = {a.FinalLive}, live {a.MinLive}..{a.MaxLive}");
+            Assert.That(a.FirstMismatch, Is.Null);
+            Assert.That(a.Emitted, Is.GreaterThan(50));
+            Assert.That(a.Drained, Is.GreaterThan(0), "the drains take particles");
+            Assert.That(a.Skipped, Is.Zero);
         }
 
         /// <summary>The C# mirrors of the emitter and drain structs against SPIR-V reflection: cbuffer offsets, buffer strides.</summary>

@@ -41,8 +41,6 @@ namespace Rill.Sph.Tests.Host
             foreach (string assembly in new[] { "Rill.Sph", "Rill.Sph.Universal" })
                 roots.AddRange(reach.DerivedFromOutside(assembly, scope => scope.StartsWith("Unity")).Select(t => (assembly, t)));
             roots.AddRange(reach.TypesOf(EditorAssembly).Select(t => (EditorAssembly, t)));
-            // The CPU compute device and its kernel ports, until BurstSolver runs FluidSolver on it (issue 19 item 5).
-            roots.Add(("Rill.Sph", "Rill.Sph.BurstComputeDevice"));
             Assert.That(roots, Does.Contain(("Rill.Sph", "Rill.Sph.FluidSimulator")), "the simulator component is where a game enters");
 
             HashSet<(string, string)> reached = reach.From(roots);

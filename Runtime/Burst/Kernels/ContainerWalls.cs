@@ -32,7 +32,7 @@ namespace Rill.Sph.Kernels
     /// <summary>ContainerWalls.hlsl's BoundarySum: the union of the walls' half-spaces and their contact layers.</summary>
     struct BoundarySum
     {
-        const float ContactVolume = 0.5f;
+        public const float ContactVolume = 0.5f;
 
         float outside;
         float3 outsideGradient;

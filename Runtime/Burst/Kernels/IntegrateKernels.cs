@@ -14,7 +14,7 @@ namespace Rill.Sph.Kernels
     static class Integrate
     {
         public const int Threads = 128;
-        const float SprayDensity = 0.9f;
+        public const float SprayDensity = 0.9f;
         const uint Clamped = 1u, InCollider = 2u;
 
         static bool Collide(in FluidConstants c, ref float x, ref float v, float lo, float hi)

@@ -49,7 +49,7 @@ namespace Rill.Sph.Host.Validation
         /// emitted particle and every one gone a drained one that never returns; and what was emitted is what the
         /// schedules say is due by the last emission's time, less what found the capacity full.
         /// </summary>
-        public static AccountingResult Accounting(VulkanComputeDevice device, int steps, NeighbourSort sort = NeighbourSort.Counting)
+        public static AccountingResult Accounting(IComputeDevice device, int steps, NeighbourSort sort = NeighbourSort.Counting)
         {
             FluidScene scene = AccountingScene(sort);
             using var solver = new FluidSolver(device, scene);
