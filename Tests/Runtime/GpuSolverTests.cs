@@ -15,7 +15,7 @@ namespace Rill.Sph.Tests
         public void Open()
         {
             if (!SystemInfo.supportsComputeShaders)
-                Assert.Ignore("This platform has no compute shaders (e.g. -nographics); the Burst solver covers it.");
+                Assert.Ignore("This platform has no compute shaders (e.g. -nographics); the CPU device (BurstSolverTests) covers it.");
             device = new UnityComputeDevice(TestScenes.PackageShaders());
         }
 

@@ -7,7 +7,7 @@ using Unity.Mathematics;
 namespace Rill.Sph.Tests.Host
 {
     /// <summary>
-    /// The stand-ins of Tools~/UnityRuntime behave as Unity documents: the Burst solver's results on
+    /// The stand-ins of Tools~/UnityRuntime behave as Unity documents: the CPU device's results on
     /// the host mean something only if NativeArray, the job system and Unity.Mathematics do here what
     /// they do in Unity, checks included.
     /// </summary>

@@ -1,5 +1,5 @@
 // Unity.Mathematics 1.2, https://docs.unity3d.com/Packages/com.unity.mathematics@1.2/api/Unity.Mathematics.math.html
-// The functions the Burst solver calls, with Unity.Mathematics' semantics where they differ from
+// The functions the CPU device's kernels call, with Unity.Mathematics' semantics where they differ from
 // System.Math: min and max return x when y is NaN, and clamp is max(lower, min(upper, x)), so an
 // upper bound below the lower one gives the lower bound.
 namespace Unity.Mathematics
