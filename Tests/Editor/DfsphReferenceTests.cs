@@ -168,7 +168,7 @@ namespace Rill.Sph.Tests
             var (volume, rate) = VolumeAndRate(start, reference.Velocities, scene.Container);
             // The residual counts |error| where the particle carries pressure, the compression alone where it does not.
             double predicted = volume.Select((v, i) => DfsphReference.Complementarity(
-                v + dt * rate[i] - Math.Max(1, v - DfsphConstants.MaxDecompressionRate * dt), reference.Kappa[i])).Average();
+                v + dt * rate[i] - Math.Max(1, v - DfsphReference.Decompression(dt)), reference.Kappa[i])).Average();
             Assert.That(predicted, Is.EqualTo(reference.DensityError).Within(1e-12));
 
             Double3 momentum = Double3.Zero;

@@ -306,6 +306,9 @@ namespace Rill.Sph.Core
             return 2 / rho * e * (1 + a) / (1 + a * e * e);
         }
 
+        /// <summary>The most compression a substep of dt takes back (MAX_STEP_DECOMPRESSION, MAX_DECOMPRESSION_RATE of Dfsph.compute).</summary>
+        public static double Decompression(double dt) => Math.Min(DfsphConstants.MaxStepDecompression, DfsphConstants.MaxDecompressionRate * dt);
+
         /// <summary>The Jacobi share of particle i: omega min(1, FullSharePacking rho0 / rho_i) by the fluid's own density (LocalRelaxation of Dfsph.compute).</summary>
         double LocalRelaxation(int i) => relaxation * Math.Min(1, DfsphConstants.FullSharePacking / fluidVolumes[i]);
 
@@ -316,7 +319,7 @@ namespace Rill.Sph.Core
         public static double Complementarity(double error, double kappa) => kappa > 0 ? Math.Abs(error) : Math.Max(error, 0);
 
         // The rate, the residual r_i and the next c_i of either solve: divergence c_i = omega rate_i F_i (0 where sparse),
-        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - DfsphConstants.MaxDecompressionRate dt); neither below -kappa_i,
+        // density c_i = omega (rho~*_i - target_i) F_i / dt^2, target_i = max(1, rho~_i - min(0.1, 100 dt)) (DfsphConstants); neither below -kappa_i,
         // so the pressure may fall where the warm start overshot but never turns into tension (projected Jacobi).
         // Returns the error: dt mean r_i for the divergence solve, mean r_i for density.
         double Residual(double[] kappa, bool divergence, double dt, int round)
@@ -336,7 +339,7 @@ namespace Rill.Sph.Core
                 }
                 else
                 {
-                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - DfsphConstants.MaxDecompressionRate * dt);
+                    double error = volumes[i] + dt * rate - Math.Max(1, volumes[i] - Decompression(dt));
                     next[i] = Math.Max(w * LocalRelaxation(i) * error * factors[i] / (dt * dt) + (w - 1) * corrections[i], -kappa[i]);
                     sum += Complementarity(error, kappa[i]);
                 }

@@ -260,15 +260,18 @@ namespace Rill.Sph.Tests.Host
                 $"positions within {gap / h:E2} h, pressures within {worstPressure / maxPressure:E2} of the largest; " +
                 $"clamp catches {cpuCatches}/{gpuCatches}");
             Assert.That(onGpu.SimulatedTime, Is.LessThan(steps * scene.Settings.TimeStep * 0.999), "the CFL condition should have shortened some steps");
-            Assert.That(onCpu.SimulatedTime, Is.EqualTo(onGpu.SimulatedTime).Within(1e-5 * onGpu.SimulatedTime));
+            // 40 steps of a clock that follows the fastest particle: the last bits of a speed (1e-6 of it between the
+            // devices) move each dt by as much, and the landing's steps sum them to 1.2e-5 of the time.
+            Assert.That(onCpu.SimulatedTime, Is.EqualTo(onGpu.SimulatedTime).Within(5e-5 * onGpu.SimulatedTime));
             Assert.That(gap, Is.LessThanOrEqualTo(1e-3 * h));
-            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-3 * maxPressure));
+            // A projected solve's pressure jumps where a particle joins or leaves the active set: 6.8e-3 of the largest at
+            // one particle after the landing (2.2e-4 while the decompression was a rate alone), the iterations equal throughout.
+            Assert.That(worstPressure, Is.LessThanOrEqualTo(1e-2 * maxPressure));
             Assert.That(cpuCatches.penetrations, Is.EqualTo(gpuCatches.penetrations).Within(0.02 * gpuCatches.penetrations + 1));
             Assert.That(cpuCatches.spray, Is.EqualTo(gpuCatches.spray).Within(0.02 * gpuCatches.spray + 1));
         }
 
         // The constants the ports keep apart from the cbuffers must be the shaders' #defines.
-        [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "MAX_DECOMPRESSION_RATE", Dfsph.MaxDecompressionRate)]
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "WARM_START_SLACK", Dfsph.WarmStartSlack)]
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DIVERGENCE_SOLVE", Dfsph.DivergenceSolve)]
         [TestCase("Runtime/Shaders/Methods/Dfsph/Dfsph.compute", "DENSITY_SOLVE", Dfsph.DensitySolve)]

@@ -406,7 +406,7 @@ namespace Rill.Sph.Kernels
                     {
                         float dt = stepClock[0].x;
                         float volume = densities[n] / c.RestDensity;
-                        float error = volume + dt * rate - max(1.0f, volume - (float)DfsphConstants.MaxDecompressionRate * dt);
+                        float error = volume + dt * rate - max(1.0f, volume - min((float)DfsphConstants.MaxStepDecompression, (float)DfsphConstants.MaxDecompressionRate * dt));
                         float pressure = sortedPositions[n].w;
                         residual = Dfsph.Complementarity(error, pressure);
                         corrections[n] = max(weight * relaxation * error * factors[n] / (dt * dt) + (weight - 1) * last, -pressure);

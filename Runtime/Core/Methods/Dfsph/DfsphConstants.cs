@@ -32,10 +32,10 @@ namespace Rill.Sph.Core
         public const double RelaxationMargin = 1.4;
 
         /// <summary>
-        /// MAX_DECOMPRESSION_RATE: how fast (per second) the constant-density solve takes compression back, so at most this
-        /// times dt in a substep (methods.md, "Decompression at a rate").
+        /// MAX_STEP_DECOMPRESSION and MAX_DECOMPRESSION_RATE: the constant-density solve takes back at most this much
+        /// compression in a substep, and at most the rate (per second) times dt (methods.md, "Decompression at a rate").
         /// </summary>
-        public const double MaxDecompressionRate = 25;
+        public const double MaxStepDecompression = 0.1, MaxDecompressionRate = 100;
 
         /// <summary>
         /// FULL_SHARE_PACKING: up to this fluid density (in rho0) a particle takes the lattice's omega, above it omega times
