@@ -6,9 +6,16 @@ using Rill.Sph.Core;
 
 namespace Rill.Sph.Tests.Host
 {
-    /// <summary>The kernels on the Vulkan device against the double-precision all-pairs reference.</summary>
+    /// <summary>The kernels on each device against the double-precision all-pairs reference.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class GpuVsReferenceTests
     {
+        readonly string deviceName;
+
+        public GpuVsReferenceTests(string device) => deviceName = device;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         static FluidScene SettlingBlock(NeighbourSort sort)
         {
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.24f, 0.3f, 0.24f)), Jitter = 0.1f, Seed = 11, Settings = FluidSettings.Seed2003() };
@@ -21,7 +28,7 @@ namespace Rill.Sph.Tests.Host
         public void OneStepMatchesTheReference([Values] NeighbourSort sort)
         {
             FluidScene scene = SettlingBlock(sort);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             var reference = new ReferenceSolver(scene);
             solver.Step();
             reference.Step();
@@ -41,7 +48,7 @@ namespace Rill.Sph.Tests.Host
         public void HundredStepsOfASettlingBlockStayWithinAHundredthOfH([Values] NeighbourSort sort)
         {
             FluidScene scene = SettlingBlock(sort);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             var reference = new ReferenceSolver(scene);
             solver.Step(100);
             reference.Step(100);
@@ -64,7 +71,7 @@ namespace Rill.Sph.Tests.Host
         {
             FluidScene scene = SettlingBlock(NeighbourSort.Counting);
             scene.Settings.Viscosity = 0;
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             var reference = new ReferenceSolver(scene);
             solver.Step(2);
             reference.Step(2);

@@ -6,9 +6,16 @@ using Rill.Sph.Core;
 
 namespace Rill.Sph.Tests.Host
 {
-    /// <summary>The Wcsph and Dfsph kernels on the Vulkan device against their double-precision references.</summary>
+    /// <summary>The Wcsph and Dfsph kernels on each device against their double-precision references.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class MethodsVsReferenceTests
     {
+        readonly string deviceName;
+
+        public MethodsVsReferenceTests(string device) => deviceName = device;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         // A block against the floor and two walls, so every wall term and the free surface take part.
         static FluidScene Block(PressureMethod method, NeighbourSort sort = NeighbourSort.Counting)
         {
@@ -98,7 +105,7 @@ namespace Rill.Sph.Tests.Host
             FluidScene scene = WithColliders(PressureMethod.Dfsph);
             for (int k = 0; k < scene.Colliders.Count; k++)
                 scene.Colliders[k] = scene.Colliders[k].Reporting();
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             var reference = new DfsphReference(scene);
             solver.Step(2);
             reference.Step(2);
@@ -131,13 +138,13 @@ namespace Rill.Sph.Tests.Host
             Assert.That(moved[0].Field, Is.SameAs(scene.Colliders[0].Field), "ReadColliders gives the field back");
         }
 
-        static void MatchesTheReference(FluidScene scene) => MatchesTheReference(scene, out _, out _);
+        void MatchesTheReference(FluidScene scene) => MatchesTheReference(scene, out _, out _);
 
-        static void MatchesTheReference(FluidScene scene, out FluidCollider[] colliders, out ReferenceParticles reference)
+        void MatchesTheReference(FluidScene scene, out FluidCollider[] colliders, out ReferenceParticles reference)
         {
             PressureMethod method = scene.Settings.Method;
             NeighbourSort sort = scene.Settings.Sort;
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             reference = Reference(scene);
             for (int step = 0; step < 2; step++)
             {
@@ -158,7 +165,7 @@ namespace Rill.Sph.Tests.Host
         public void InviscidDfsphAfterMuller2003KeepsNoneOfItsForces()
         {
             FluidScene scene = TestScenes.SettlingBlock();
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step(5);
             FluidSettings water = FluidSettings.Water();
             water.Viscosity = 0;
