@@ -34,6 +34,10 @@ namespace Rill.Sph
         public static BurstKernel PerThread<T>(string name, int threads) where T : struct, IJobParallelFor
             => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => ((T)job).Schedule(n, ThreadsPerBatch, after));
 
+        /// <summary>A kernel run per thread whose entry point fixes what its twins share (which of a file's kernels runs): setup fills it.</summary>
+        public static BurstKernel PerThread<T>(string name, int threads, Func<T, T> setup) where T : struct, IJobParallelFor
+            => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => setup((T)job).Schedule(n, ThreadsPerBatch, after));
+
         /// <summary>A kernel with group-shared memory, run per group of numthreads(threads, 1, 1).</summary>
         public static BurstKernel PerGroupOf<T>(string name, int threads) where T : struct, IJobParallelFor
             => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => ((T)job).Schedule(n, 1, after));

@@ -56,8 +56,8 @@ namespace Rill.Sph
             },
             ["Viscosity"] = new[]
             {
-                BurstKernel.PerThread<AddViscosity>("AddViscosity", 128),
-                BurstKernel.PerThread<AddLaplacianViscosity>("AddLaplacianViscosity", 128),
+                BurstKernel.PerThread<AddViscosityForces>("AddViscosity", 128, job => job.Of(laplacian: false)),
+                BurstKernel.PerThread<AddViscosityForces>("AddLaplacianViscosity", 128, job => job.Of(laplacian: true)),
             },
             ["Density"] = new[] { BurstKernel.PerThread<Muller2003Density>("ComputeDensity", Methods.Threads) },
             ["Forces"] = new[] { BurstKernel.PerThread<Muller2003Pressure>("AddPressureForces", Methods.Threads) },
