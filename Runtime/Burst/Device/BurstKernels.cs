@@ -48,8 +48,8 @@ namespace Rill.Sph
             },
             ["Integrate"] = new[]
             {
-                BurstKernel.PerThread<IntegrateFixed>("Integrate", Integrate.Threads),
-                BurstKernel.PerThread<IntegrateAdaptive>("IntegrateAdaptive", Integrate.Threads),
+                BurstKernel.PerThread<IntegrateParticles>("Integrate", Integrate.Threads, job => job.By(clock: false)),
+                BurstKernel.PerThread<IntegrateParticles>("IntegrateAdaptive", Integrate.Threads, job => job.By(clock: true)),
                 BurstKernel.PerThread<Advect>("Advect", Integrate.Threads),
                 BurstKernel.PerThread<MoveColliders>("MoveColliders", MoveCollider.Threads),
                 BurstKernel.PerThread<MoveCollidersAdaptive>("MoveCollidersAdaptive", MoveCollider.Threads),

@@ -80,27 +80,9 @@ namespace Rill.Sph.Kernels
         }
     }
 
+    /// <summary>Integrate (by TimeStep) and IntegrateAdaptive (by the clock's dt): the entry point fixes which (BurstKernels).</summary>
     [BurstCompile]
-    struct IntegrateFixed : IJobParallelFor
-    {
-        public FluidConstants FluidConstants;
-        [ReadOnly] public NativeArray<uint> LiveCount, SortedIds;
-        [ReadOnly] public NativeArray<float4> SortedPositions, SortedVelocities, Forces;
-        [ReadOnly] public NativeArray<float> Densities, ColliderDistances;
-        [ReadOnly] public NativeArray<float4> Colliders;
-        public NativeArray<float4> Positions, Velocities;
-        public NativeArray<uint> Ids;
-        [NativeDisableParallelForRestriction] public NativeArray<uint> Penetrations;
-
-        public void Execute(int i)
-        {
-            if (i >= LiveCount[0]) return;
-            Advance.Run(i, FluidConstants.TimeStep, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations, Colliders, ColliderDistances);
-        }
-    }
-
-    [BurstCompile]
-    struct IntegrateAdaptive : IJobParallelFor
+    struct IntegrateParticles : IJobParallelFor
     {
         public FluidConstants FluidConstants;
         [ReadOnly] public NativeArray<uint> LiveCount, SortedIds;
@@ -110,11 +92,15 @@ namespace Rill.Sph.Kernels
         public NativeArray<float4> Positions, Velocities;
         public NativeArray<uint> Ids;
         [NativeDisableParallelForRestriction] public NativeArray<uint> Penetrations;
+        public uint Clocked;
+
+        public IntegrateParticles By(bool clock) { Clocked = clock ? 1u : 0u; return this; }
 
         public void Execute(int i)
         {
             if (i >= LiveCount[0]) return;
-            Advance.Run(i, StepClock[0].x, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations, Colliders, ColliderDistances);
+            float dt = Clocked != 0 ? StepClock[0].x : FluidConstants.TimeStep;
+            Advance.Run(i, dt, FluidConstants, SortedPositions, SortedVelocities, SortedIds, Densities, Forces, Positions, Velocities, Ids, Penetrations, Colliders, ColliderDistances);
         }
     }
 
