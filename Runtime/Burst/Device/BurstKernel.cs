@@ -30,24 +30,18 @@ namespace Rill.Sph
         public bool PerGroup { get; }
         public Type Job { get; }
 
-        /// <summary>A kernel run per thread: numthreads(threads, 1, 1).</summary>
-        public static BurstKernel PerThread<T>(string name, int threads) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => ((T)job).Schedule(n, ThreadsPerBatch, after));
+        // setup fills what a kernel's entry point fixes where twin kernels share one job (which solve, which term),
+        // as ComputeDivergenceResidual and ComputeDensityResidual call one function in Dfsph.compute.
 
-        /// <summary>A kernel run per thread whose entry point fixes what its twins share (which of a file's kernels runs): setup fills it.</summary>
-        public static BurstKernel PerThread<T>(string name, int threads, Func<T, T> setup) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => setup((T)job).Schedule(n, ThreadsPerBatch, after));
+        /// <summary>A kernel run per thread: numthreads(threads, 1, 1).</summary>
+        public static BurstKernel PerThread<T>(string name, int threads, Func<T, T> setup = null) where T : struct, IJobParallelFor
+            => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => Prepared((T)job, setup).Schedule(n, ThreadsPerBatch, after));
 
         /// <summary>A kernel with group-shared memory, run per group of numthreads(threads, 1, 1).</summary>
-        public static BurstKernel PerGroupOf<T>(string name, int threads) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => ((T)job).Schedule(n, 1, after));
+        public static BurstKernel PerGroupOf<T>(string name, int threads, Func<T, T> setup = null) where T : struct, IJobParallelFor
+            => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => Prepared((T)job, setup).Schedule(n, 1, after));
 
-        /// <summary>
-        /// A kernel with group-shared memory whose entry point fixes what its twins share (e.g. which solve, as
-        /// ComputeDivergenceResidual and ComputeDensityResidual call one function in Dfsph.compute): setup fills it.
-        /// </summary>
-        public static BurstKernel PerGroupOf<T>(string name, int threads, Func<T, T> setup) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => setup((T)job).Schedule(n, 1, after));
+        static T Prepared<T>(T job, Func<T, T> setup) => setup == null ? job : setup(job);
 
         public JobHandle Schedule(object job, int groups, JobHandle after)
             => schedule(job, PerGroup ? groups : groups * ThreadGroupSizeX, after);

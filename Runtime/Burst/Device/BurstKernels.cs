@@ -89,8 +89,8 @@ namespace Rill.Sph
             ["Dfsph"] = new[]
             {
                 BurstKernel.PerThread<ComputeDensityAndFactor>("ComputeDensityAndFactor", Dfsph.Threads),
-                BurstKernel.PerThread<BeginDivergenceSolve>("BeginDivergenceSolve", Dfsph.Threads),
-                BurstKernel.PerThread<BeginDensitySolve>("BeginDensitySolve", Dfsph.Threads),
+                BurstKernel.PerThread<BeginPressureSolve>("BeginDivergenceSolve", Dfsph.Threads, job => job.For(Dfsph.DivergenceSolve)),
+                BurstKernel.PerThread<BeginPressureSolve>("BeginDensitySolve", Dfsph.Threads, job => job.For(Dfsph.DensitySolve)),
                 BurstKernel.PerThread<ApplyDivergencePressure>("ApplyDivergencePressure", Dfsph.Threads),
                 BurstKernel.PerThread<ApplyDensityPressure>("ApplyDensityPressure", Dfsph.Threads),
                 BurstKernel.PerGroupOf<ComputeResidual>("ComputeDivergenceResidual", Dfsph.Threads, job => job.For(Dfsph.DivergenceSolve)),

@@ -265,41 +265,26 @@ namespace Rill.Sph.Kernels
         }
     }
 
+    /// <summary>BeginDivergenceSolve and BeginDensitySolve: Solve is fixed per entry point (BurstKernels), as in Dfsph.compute.</summary>
     [BurstCompile]
-    struct BeginDivergenceSolve : IJobParallelFor
+    struct BeginPressureSolve : IJobParallelFor
     {
         public FluidConstants FluidConstants;
         public DfsphConstants DfsphConstants;
         public uint NeighbourListWords, RoundSlot;
         [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
-        [ReadOnly] public NativeArray<float4> SortedPositions, BoundaryTerms, StepClock;
+        [ReadOnly] public NativeArray<float4> BoundaryTerms, StepClock;
         [ReadOnly] public NativeArray<float> Densities;
-        [NativeDisableParallelForRestriction] public NativeArray<float4> SortedVelocities;
+        [NativeDisableParallelForRestriction] public NativeArray<float4> SortedPositions, SortedVelocities;
         public NativeArray<float> Corrections, DivergencePressures;
         [NativeDisableParallelForRestriction] public NativeArray<uint4> SolveStates;
         [NativeDisableParallelForRestriction] public NativeArray<uint> DispatchArguments;
+        public uint Solve;
 
-        public void Execute(int thread) => BeginSolve.Run(Dfsph.DivergenceSolve, thread, FluidConstants, DfsphConstants, NeighbourListWords, RoundSlot,
+        public BeginPressureSolve For(uint solve) { Solve = solve; return this; }
+
+        public void Execute(int thread) => BeginSolve.Run(Solve, thread, FluidConstants, DfsphConstants, NeighbourListWords, RoundSlot,
             LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, Corrections, DivergencePressures,
-            StepClock, SolveStates, DispatchArguments);
-    }
-
-    [BurstCompile]
-    struct BeginDensitySolve : IJobParallelFor
-    {
-        public FluidConstants FluidConstants;
-        public DfsphConstants DfsphConstants;
-        public uint NeighbourListWords, RoundSlot;
-        [ReadOnly] public NativeArray<uint> LiveCount, CellStarts, NeighbourList;
-        [ReadOnly] public NativeArray<float4> SortedVelocities, BoundaryTerms, StepClock;
-        [ReadOnly] public NativeArray<float> Densities;
-        [NativeDisableParallelForRestriction] public NativeArray<float4> SortedPositions;
-        public NativeArray<float> Corrections;
-        [NativeDisableParallelForRestriction] public NativeArray<uint4> SolveStates;
-        [NativeDisableParallelForRestriction] public NativeArray<uint> DispatchArguments;
-
-        public void Execute(int thread) => BeginSolve.Run(Dfsph.DensitySolve, thread, FluidConstants, DfsphConstants, NeighbourListWords, RoundSlot,
-            LiveCount, CellStarts, NeighbourList, SortedPositions, SortedVelocities, BoundaryTerms, Densities, Corrections, default,
             StepClock, SolveStates, DispatchArguments);
     }
 
