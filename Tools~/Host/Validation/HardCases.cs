@@ -27,7 +27,8 @@ namespace Rill.Sph.Host.Validation
             public double SimulatedTime, Duration;
 
             public bool Finished => Rejected == null;
-            public bool Stalled => Finished && SimulatedTime < Duration - 1e-9;
+            // Run stops early on a NaN (its look) or at Runner.StepBudget: short of the duration without a NaN, the clock stalled.
+            public bool Stalled => Finished && Final.NanCount == 0 && SimulatedTime < Duration - 1e-9;
             public bool Healthy => Rejected != null || (Final.NanCount == 0 && Final.OutsideCount == 0);
             /// <summary>Finished, and no particle ever went faster than ten times the speeds the scene can explain.</summary>
             public bool Calm => Finished && !Stalled && Healthy && MaxSpeedSeen <= 10 * SpeedScale;
