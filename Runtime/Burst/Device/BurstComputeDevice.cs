@@ -38,7 +38,7 @@ namespace Rill.Sph
         }
 
         /// <summary>Runs every job scheduled so far: what a GPU's fence wait is to its queue.</summary>
-        internal void Finish()
+        public void Finish()
         {
             queue.Complete();
             queue = default;

@@ -28,7 +28,7 @@ namespace Rill.Sph.Host.Cli
             "       rill run SCENE.json [--steps N] [--out DIR] [--dump] [--movie [--mode spheres|surface]] [--device vulkan|cpu]\n" +
             "       rill bench [--out DIR] [--steps N] [--sizes N,N,...] [--method muller2003|wcsph|dfsph] [--sort counting|bitonic|both] [--neighbour-list on|off]\n" +
             "       rill bench --render [--out DIR] [--frames N] [--sizes N,N,...] [--resolution WxH]\n" +
-            "       rill validate [--out DIR] [--small] [--sweep] [--convergence] [--scene-s SCENE.json] [--only GROUP,...]\n";
+            "       rill validate [--out DIR] [--small] [--sweep] [--convergence] [--scene-s SCENE.json] [--only GROUP,...] [--device vulkan|cpu] [--compare-devices]\n";
 
         public static int Execute(string[] args, TextWriter stdout, TextWriter stderr)
         {
@@ -106,6 +106,13 @@ namespace Rill.Sph.Host.Cli
             "cpu" => new BurstComputeDevice(),
             _ => throw new CommandLineException($"--device = '{name}': must be vulkan or cpu"),
         };
+
+        /// <summary>Waits until the device has run everything dispatched so far (for wall-clock timing).</summary>
+        public static void Wait(IComputeDevice device)
+        {
+            if (device is VulkanComputeDevice vulkan) vulkan.Wait();
+            else if (device is BurstComputeDevice cpu) cpu.Finish();
+        }
 
         /// <summary>What kind of device it is, for the report: Vulkan's device type, or "CpuJobs".</summary>
         public static string DeviceType(IComputeDevice device) => device is VulkanComputeDevice vulkan ? vulkan.DeviceType.ToString() : "CpuJobs";
@@ -298,7 +305,7 @@ namespace Rill.Sph.Host.Cli
         readonly List<string> positional = new List<string>();
         readonly Dictionary<string, string> named = new Dictionary<string, string>();
         readonly HashSet<string> used = new HashSet<string>();
-        static readonly HashSet<string> Flags = new HashSet<string> { "--dump", "--small", "--sweep", "--convergence", "--movie", "--full", "--render" };
+        static readonly HashSet<string> Flags = new HashSet<string> { "--dump", "--small", "--sweep", "--convergence", "--movie", "--full", "--render", "--compare-devices" };
 
         public Options(IEnumerable<string> args)
         {

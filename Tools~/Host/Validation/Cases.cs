@@ -3,7 +3,6 @@ using System.Collections.Generic;
 using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -48,7 +47,7 @@ namespace Rill.Sph.Host.Validation
         /// A column at rest, settled: pressure k (rho - rho0) against rho0 g depth, in ten depth bins of
         /// the particles at least h from every wall, as an RMS share of rho0 g H.
         /// </summary>
-        public static TankResult Tank(VulkanComputeDevice device, CaseSize size, float stiffness, float spacing = 0,
+        public static TankResult Tank(IComputeDevice device, CaseSize size, float stiffness, float spacing = 0,
             PressureMethod method = PressureMethod.Muller2003)
         {
             float s = spacing > 0 ? spacing : size == CaseSize.Small ? 0.02f : 0.01f;
@@ -74,7 +73,7 @@ namespace Rill.Sph.Host.Validation
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(width, height, width))));
 
             var result = new TankResult { Stiffness = stiffness, Method = method };
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             ParticleState last = null;
             double duration = size == CaseSize.Small ? 1.5 : 2.5;
             result.WallSeconds = Runner.Run(device, solver, duration, duration, (t, state) => { last = state; return true; });
@@ -159,12 +158,12 @@ namespace Rill.Sph.Host.Validation
         /// rho0 / 2, so lone spray does not count); its Z = x / a is compared with Martin &amp; Moyce 1952
         /// at their points with T = t sqrt(2 g / a) up to 3.
         /// </summary>
-        public static DamBreakResult DamBreak(VulkanComputeDevice device, FluidScene scene, double untilT = 3.0)
+        public static DamBreakResult DamBreak(IComputeDevice device, FluidScene scene, double untilT = 3.0)
         {
             float a = scene.Blocks[0].Bounds.Size.X;
             double timeScale = Math.Sqrt(2 * G / a);
             var result = new DamBreakResult { ColumnWidth = a };
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             result.Particles = solver.ParticleCount;
             FluidSettings settings = solver.Settings;
             ParticleState last = null;
@@ -208,7 +207,7 @@ namespace Rill.Sph.Host.Validation
         // ---------------------------------------------------------------- conservation
 
         /// <summary>A free blob with random velocities, no gravity, walls out of reach: |dP| / sum m|v| after 500 steps.</summary>
-        public static (double drift, double scale, bool reachedWall) Momentum(VulkanComputeDevice device, CaseSize size)
+        public static (double drift, double scale, bool reachedWall) Momentum(IComputeDevice device, CaseSize size)
         {
             float half = size == CaseSize.Small ? 0.1f : 0.16f;
             var blob = new FluidScene { Settings = FluidSettings.Seed2003(), Container = new Box(new Vector3(-0.6f), new Vector3(0.6f)), Jitter = 0.1f };
@@ -220,7 +219,7 @@ namespace Rill.Sph.Host.Validation
                 scene.Particles.Add(new FluidParticle(p.Position,
                     new Vector3((float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f)));
 
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             FluidDiagnostics before = FluidDiagnostics.Measure(solver.ReadState(), scene.Settings, scene.Container);
             solver.Step(500);
             ParticleState state = solver.ReadState();
@@ -242,7 +241,7 @@ namespace Rill.Sph.Host.Validation
         /// incompressible method stores none. Reported, not judged: the clamp at the walls and the
         /// explicit step are not energy-conserving.
         /// </summary>
-        public static EnergyResult Energy(VulkanComputeDevice device, CaseSize size, PressureMethod method = PressureMethod.Muller2003)
+        public static EnergyResult Energy(IComputeDevice device, CaseSize size, PressureMethod method = PressureMethod.Muller2003)
         {
             float s = size == CaseSize.Small ? 0.02f : 0.01f;
             FluidSettings settings = method == PressureMethod.Muller2003 ? Water(s, 300f, 0f, (float)(2e-4 * s / 0.01)) : Water(method, s, 0f);
@@ -251,7 +250,7 @@ namespace Rill.Sph.Host.Validation
             scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0, 0.1f, 0), new Vector3(0.16f, 0.3f, 0.1f))));
 
             var result = new EnergyResult();
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             double m = settings.ParticleMass, k = settings.Stiffness, rho0 = settings.RestDensity;
             Runner.Run(device, solver, 1.0, 0.02, (t, state) =>
             {

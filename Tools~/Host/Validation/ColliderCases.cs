@@ -4,7 +4,6 @@ using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
 using Rill.Sph.Host.Bodies;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -63,7 +62,7 @@ namespace Rill.Sph.Host.Validation
             // Water poured into the bowl of Samples~/Bowl, a mesh collider baked from its OBJ file, until it brims over.
             FluidScene bowl = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.35f, 0.4f)), s);
             bowl.Blocks.Add(new FluidBlock(new Box(new Vector3(0.14f), new Vector3(0.26f))));
-            string package = System.IO.Path.GetDirectoryName(System.IO.Path.GetDirectoryName(ShaderCompiler.FindShaderDirectory()));
+            string package = System.IO.Path.GetDirectoryName(System.IO.Path.GetDirectoryName(Vulkan.ShaderCompiler.FindShaderDirectory()));
             var (vertices, triangles) = Cli.ObjFile.Read(System.IO.Path.Combine(package, "Samples~/Bowl/bowl.obj"), "bowl");
             float cell = 0.5f * s;
             SignedDistanceField field = SignedDistanceField.FromMesh(vertices, triangles, bowl.Settings.SmoothingRadius + 2 * cell, cell, out Vector3 centre);
@@ -71,9 +70,9 @@ namespace Rill.Sph.Host.Validation
             yield return ("water poured into a mesh bowl to the brim", bowl, 0.6);
         }
 
-        public static Outcome Run(VulkanComputeDevice device, string name, FluidScene scene, double duration)
+        public static Outcome Run(IComputeDevice device, string name, FluidScene scene, double duration)
         {
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var outcome = new Outcome { Case = name, Particles = solver.ParticleCount };
             ParticleState last = null;
             outcome.WallSeconds = Runner.Run(device, solver, duration, duration / 20, (t, state) =>
@@ -97,14 +96,14 @@ namespace Rill.Sph.Host.Validation
         /// and the water's mean speed along the tube. The tube is long enough that water thrown at four times the piston's
         /// 0.5 m/s does not reach its far face within the 0.1 s: the faces' mirrors would take momentum the sum does not count.
         /// </summary>
-        public static (double momentum, double impulse, long catches, int particles, double meanSpeed) Piston(VulkanComputeDevice device, CaseSize size)
+        public static (double momentum, double impulse, long catches, int particles, double meanSpeed) Piston(IComputeDevice device, CaseSize size)
         {
             float s = size == CaseSize.Full ? 0.005f : 0.01f;
             FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(PistonTube, 0.06f, 0.06f)), s);
             scene.Settings.Gravity = Vector3.Zero;
             scene.Blocks.Add(new FluidBlock(new Box(new Vector3(0.06f, 0, 0), new Vector3(0.26f, 0.06f, 0.06f))));
             scene.Colliders.Add(FluidCollider.Box(new Vector3(0.045f, 0.03f, 0.03f), new Vector3(0.01f, 0.05f, 0.05f)).Moving(new Vector3((float)PistonSpeed, 0, 0)).Reporting());
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var impulses = new Vector3[1];
             var angular = new Vector3[1];
             double impulse = 0;
@@ -140,7 +139,7 @@ namespace Rill.Sph.Host.Validation
         /// frozen (a box this tall is not stable upright); after duration, the mean draught over the last third (water
         /// level far from the box minus the box's bottom) against Archimedes' (rho_b / rho0) times its height.
         /// </summary>
-        public static Floating Float(VulkanComputeDevice device, double density, double duration, float spacing = 0.01f)
+        public static Floating Float(IComputeDevice device, double density, double duration, float spacing = 0.01f)
         {
             FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.3f, 0.08f)), spacing);
             const float depth = 0.15f, halfHeight = 0.05f;
@@ -148,7 +147,7 @@ namespace Rill.Sph.Host.Validation
             double archimedes = Math.Min(density / scene.Settings.RestDensity, 1) * 2 * halfHeight;
             var box = FluidCollider.Box(new Vector3(0.2f, depth - (float)archimedes + halfHeight, 0.04f), new Vector3(0.06f, halfHeight, 0.03f));
             scene.Colliders.Add(box);
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var body = RigidBody.Solid(box, density);
             body.FreezeRotation = true;
             var bodies = new RigidBodies(solver, body);
@@ -185,7 +184,7 @@ namespace Rill.Sph.Host.Validation
             return tops.Values.Average() + 0.5 * spacing;
         }
 
-        public static IEnumerable<CaseResult> Rows(VulkanComputeDevice device, CaseSize size)
+        public static IEnumerable<CaseResult> Rows(IComputeDevice device, CaseSize size)
         {
             foreach (var (name, scene, duration) in All(size))
             {

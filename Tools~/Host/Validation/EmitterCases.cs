@@ -4,7 +4,6 @@ using System.Diagnostics;
 using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -52,7 +51,7 @@ namespace Rill.Sph.Host.Validation
         public static AccountingResult Accounting(IComputeDevice device, int steps, NeighbourSort sort = NeighbourSort.Counting)
         {
             FluidScene scene = AccountingScene(sort);
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var result = new AccountingResult { Initial = solver.ParticleCount, Capacity = solver.Capacity, Steps = steps, MinLive = int.MaxValue };
             var alive = new HashSet<uint>(Enumerable.Range(0, solver.ParticleCount).Select(i => (uint)i));
             var gone = new HashSet<uint>();
@@ -113,7 +112,7 @@ namespace Rill.Sph.Host.Validation
         /// rate x particle mass: the particles leave at the rate, and none goes back up through the plane.
         /// rateShare is the share of the nozzle's most (all its points every spacing / speed).
         /// </summary>
-        public static FlowResult NozzleFlow(VulkanComputeDevice device, PressureMethod method, float rateShare, double from, double to)
+        public static FlowResult NozzleFlow(IComputeDevice device, PressureMethod method, float rateShare, double from, double to)
         {
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.3f, 0.6f, 0.3f)) };
             scene.Settings.Method = method;
@@ -132,7 +131,7 @@ namespace Rill.Sph.Host.Validation
             scene.Capacity = 4000;
             float plane = nozzle.Y - 3 * s;
 
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             // Crossed: every particle emitted that has been below the plane at some look, so one that bobs back up still
             // counts once; the drained ones were below.
             var below = new HashSet<uint>();
@@ -170,7 +169,7 @@ namespace Rill.Sph.Host.Validation
             };
         }
 
-        public static IEnumerable<CaseResult> Rows(VulkanComputeDevice device, CaseSize size)
+        public static IEnumerable<CaseResult> Rows(IComputeDevice device, CaseSize size)
         {
             int steps = size == CaseSize.Full ? FullAccountingSteps : SmallAccountingSteps;
             foreach (NeighbourSort sort in new[] { NeighbourSort.Counting, NeighbourSort.Bitonic })

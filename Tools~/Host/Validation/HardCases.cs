@@ -3,7 +3,6 @@ using System.Collections.Generic;
 using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -114,7 +113,7 @@ namespace Rill.Sph.Host.Validation
             yield return ("zero gravity", weightless, 0.3, 1);
         }
 
-        public static Outcome Run(VulkanComputeDevice device, string name, FluidScene scene, double duration, double speedScale, bool adaptive)
+        public static Outcome Run(IComputeDevice device, string name, FluidScene scene, double duration, double speedScale, bool adaptive)
         {
             scene.Settings.AdaptiveTimeStep = adaptive;
             var outcome = new Outcome { Case = name, Adaptive = adaptive, SpeedScale = speedScale, Duration = duration };
@@ -124,7 +123,7 @@ namespace Rill.Sph.Host.Validation
                 outcome.Rejected = string.Join("; ", problems);
                 return outcome;
             }
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             ParticleState last = null;
             outcome.WallSeconds = Runner.Run(device, solver, duration, duration / 20, (t, state) =>
             {

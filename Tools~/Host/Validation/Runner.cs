@@ -1,7 +1,8 @@
 using System;
 using System.Diagnostics;
+using System.Runtime.CompilerServices;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
+using Rill.Sph.Host.Cli;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -15,7 +16,7 @@ namespace Rill.Sph.Host.Validation
         /// shrunk by runaway speeds, would otherwise never end: the caller sees SimulatedTime short of duration).
         /// Returns the wall seconds spent stepping.
         /// </summary>
-        public static double Run(VulkanComputeDevice device, FluidSolver solver, double duration, double interval,
+        public static double Run(IComputeDevice device, FluidSolver solver, double duration, double interval,
             Func<double, ParticleState, bool> look)
         {
             var wall = new Stopwatch();
@@ -39,11 +40,24 @@ namespace Rill.Sph.Host.Validation
                 int steps = settings.AdaptiveTimeStep ? chunk : (int)Math.Max(1, Math.Min(chunk, Math.Ceiling((Math.Min(next, duration) - time) / settings.TimeStep - 1e-6)));
                 wall.Start();
                 solver.Step(steps);
-                device.Wait();
+                Commands.Wait(device);
                 wall.Stop();
             }
             return wall.Elapsed.TotalSeconds;
         }
+
+        /// <summary>
+        /// The solver of every validate case; with validate --compare-devices (Agreement set), the scene's first substep is first
+        /// run on this device and on the CPU device, and the two results compared (DeviceAgreement).
+        /// </summary>
+        public static FluidSolver Open(IComputeDevice device, FluidScene scene, [CallerMemberName] string caseName = "")
+        {
+            Agreement?.Compare(device, scene, caseName);
+            return new FluidSolver(device, scene);
+        }
+
+        /// <summary>Set by validate --compare-devices.</summary>
+        public static DeviceAgreement Agreement;
 
         /// <summary>The most substeps a run may take, in substeps of the fixed step over the same duration.</summary>
         public const int StepBudget = 1000;

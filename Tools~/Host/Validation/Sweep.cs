@@ -3,7 +3,6 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -27,7 +26,7 @@ namespace Rill.Sph.Host.Validation
         /// <summary>SPlisHSPlasH's DFSPH on the same scene and cores, as issue 7 gives it: wall s per simulated s.</summary>
         public const double CpuDfsphCost = 74;
 
-        public static IEnumerable<CaseResult> Run(VulkanComputeDevice device, string outDir, TextWriter stdout)
+        public static IEnumerable<CaseResult> Run(IComputeDevice device, string outDir, TextWriter stdout)
         {
             var front = new List<(double cost, double error, string label, string group)>();
             var density = new List<(double cost, double error, string label, string group)>();

@@ -4,14 +4,15 @@ using System.IO;
 using System.Linq;
 using Rill.Sph.Core;
 using Rill.Sph.Host.Cli;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
     /// <summary>
-    /// `rill validate [--out DIR] [--small] [--sweep] [--convergence] [--scene-s FILE] [--only GROUP,...]`: the accuracy and
-    /// robustness cases, a table, report.json and figures; --convergence adds the dam break from a/16 to a/64, --scene-s the
-    /// reference dam break's row, --only runs the named groups of cases (Groups) and nothing else.
+    /// `rill validate [--out DIR] [--small] [--sweep] [--convergence] [--scene-s FILE] [--only GROUP,...] [--device vulkan|cpu]
+    /// [--compare-devices]`: the accuracy and robustness cases, a table, report.json and figures; --convergence adds the dam break
+    /// from a/16 to a/64, --scene-s the reference dam break's row, --only runs the named groups of cases (Groups) and nothing
+    /// else, --device the device they run on, --compare-devices a check of each case's first substep on the CPU device against
+    /// Vulkan (DeviceAgreement).
     /// </summary>
     public static class ValidateCommand
     {
@@ -30,12 +31,32 @@ namespace Rill.Sph.Host.Validation
             string reference = options.String("--scene-s");
             CaseSize size = options.Flag("--small") ? CaseSize.Small : CaseSize.Full;
             HashSet<string> only = OnlyGroups(options.String("--only"));
+            string deviceName = options.String("--device") ?? "vulkan";
+            bool compareDevices = options.Flag("--compare-devices");
             options.ThrowIfUnused();
-            bool Runs(string group) => only == null || only.Contains(group);
+            if (compareDevices && deviceName != "vulkan")
+                throw new CommandLineException($"--compare-devices compares the CPU device with Vulkan; --device = '{deviceName}' must be vulkan with it");
             outDir = OutputFolder.Prepare(outDir).Path;
 
-            using var device = Commands.OpenDevice();
-            stdout.WriteLine($"device: {device.Name} ({device.DeviceType}); {size.ToString().ToLowerInvariant()} cases");
+            using IComputeDevice device = Commands.OpenDevice(deviceName);
+            using DeviceAgreement agreement = compareDevices ? new DeviceAgreement(Commands.OpenDevice("cpu")) : null;
+            stdout.WriteLine($"device: {device.Name} ({Commands.DeviceType(device)}); {size.ToString().ToLowerInvariant()} cases" +
+                             (compareDevices ? "; each case's first substep also on the CPU device" : ""));
+            Runner.Agreement = agreement;
+            try
+            {
+                return Validate(device, agreement, size, outDir, sweep, convergence, reference, only, stdout);
+            }
+            finally
+            {
+                Runner.Agreement = null;
+            }
+        }
+
+        static int Validate(IComputeDevice device, DeviceAgreement agreement, CaseSize size, string outDir, bool sweep, bool convergence,
+            string reference, HashSet<string> only, TextWriter stdout)
+        {
+            bool Runs(string group) => only == null || only.Contains(group);
             var results = new List<CaseResult>();
             void Add(CaseResult r)
             {
@@ -86,6 +107,8 @@ namespace Rill.Sph.Host.Validation
 
             if (sweep)
                 foreach (CaseResult r in Sweep.Run(device, outDir, stdout)) Add(r);
+            if (agreement != null)
+                foreach (CaseResult r in agreement.Rows(device.Name)) Add(r);
 
             Report.Write(Path.Combine(outDir, "report.json"), new Dictionary<string, object>
             {
@@ -164,7 +187,7 @@ namespace Rill.Sph.Host.Validation
         /// (issue 7's: DFSPH mean compression <= 0.1 %, pressure slope within 5 % of rho0 g, the front within 5 %
         /// of Martin &amp; Moyce on average, no penetration), with the penetrations and spray contacts they had.
         /// </summary>
-        public static IEnumerable<CaseResult> MethodRows(VulkanComputeDevice device, PressureMethod method, CaseSize size)
+        public static IEnumerable<CaseResult> MethodRows(IComputeDevice device, PressureMethod method, CaseSize size)
         {
             string name = method.ToString();
             Cases.TankResult tank = Cases.Tank(device, CaseSize.Small, 0, method: method);
@@ -185,7 +208,7 @@ namespace Rill.Sph.Host.Validation
             new CaseResult("conservation: momentum, free blob, 500 steps", $"|dP| = {m.drift / m.scale:E2} sum m|v|", $"<= {MomentumLimit:E0}",
                 !m.reachedWall && m.drift <= MomentumLimit * m.scale) { Data = { ["drift"] = m.drift, ["scale"] = m.scale } };
 
-        public static IEnumerable<CaseResult> HardCaseRows(VulkanComputeDevice device)
+        public static IEnumerable<CaseResult> HardCaseRows(IComputeDevice device)
         {
             foreach (var (name, scene, duration, speedScale) in HardCases.All())
             {

@@ -4,7 +4,6 @@ using System.Diagnostics;
 using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Host.Validation
 {
@@ -27,11 +26,11 @@ namespace Rill.Sph.Host.Validation
         }
 
         /// <summary>A pool 1.5 m deep at 5 cm spacing from its lattice, the defaults: RMS speed over time, compression recomputed after each look.</summary>
-        public static PoolResult Pool(VulkanComputeDevice device, float width = 0.5f, float depth = 1.5f, double duration = 3.0)
+        public static PoolResult Pool(IComputeDevice device, float width = 0.5f, float depth = 1.5f, double duration = 3.0)
         {
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(width, depth + 0.5f, width)), Jitter = 0, Settings = FluidSettings.Water(0.05f) };
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(width, depth, width))));
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var result = new PoolResult { Particles = solver.ParticleCount };
             FluidSettings settings = solver.Settings;
             result.WallSeconds = Runner.Run(device, solver, duration, 0.1, (t, state) =>
@@ -77,7 +76,7 @@ namespace Rill.Sph.Host.Validation
         /// own fluid density (recomputed, images left out) is above rho0 / 2: a film on the floor reads half its density
         /// from its mirror images and must not count.
         /// </summary>
-        public static FrontResult DamBreak(VulkanComputeDevice device, string name, float a, int perColumn, int deep, float ratio,
+        public static FrontResult DamBreak(IComputeDevice device, string name, float a, int perColumn, int deep, float ratio,
             double untilT = 3.0, float viscosity = 0.01f, bool recordCompression = false)
         {
             float s = a / perColumn;
@@ -87,7 +86,7 @@ namespace Rill.Sph.Host.Validation
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(5 * a, 2.5f * a, deep * s)), Settings = settings, Jitter = 0 };
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(a, 2 * a, deep * s))));
             double timeScale = Math.Sqrt(2 * G / a);
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             var result = new FrontResult { Name = name, Particles = solver.ParticleCount, Ratio = ratio, Spacing = s };
             result.WallSeconds = Runner.Run(device, solver, untilT / timeScale, 0.1 / timeScale, (t, state) =>
             {
@@ -140,11 +139,11 @@ namespace Rill.Sph.Host.Validation
         /// recomputed from the positions after the step, walls included, at every look (every 0.01 s), the iterations
         /// per step, and wall seconds per simulated second.
         /// </summary>
-        public static CaseResult SceneS(VulkanComputeDevice device, string path)
+        public static CaseResult SceneS(IComputeDevice device, string path)
         {
             Cli.SceneFile.Loaded loaded = Cli.SceneFile.Load(path);
             FluidScene scene = loaded.Scene;
-            using var solver = new FluidSolver(device, scene);
+            using var solver = Runner.Open(device, scene);
             FluidSettings settings = solver.Settings;
             double worst = 0;
             double wall = Runner.Run(device, solver, loaded.Duration, 0.01, (t, state) =>
@@ -168,7 +167,7 @@ namespace Rill.Sph.Host.Validation
 
         // ---------------------------------------------------------------- rows
 
-        public static IEnumerable<CaseResult> Rows(VulkanComputeDevice device, CaseSize size, bool convergence)
+        public static IEnumerable<CaseResult> Rows(IComputeDevice device, CaseSize size, bool convergence)
         {
             PoolResult pool = size == CaseSize.Full ? Pool(device) : Pool(device, 0.3f, 0.6f, 1.0);
             yield return new CaseResult($"pool from rest ({pool.Particles} p., {(size == CaseSize.Full ? "1.5 m deep, 3 s" : "0.6 m deep, 1 s")})",

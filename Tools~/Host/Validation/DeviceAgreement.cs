@@ -1,0 +1,102 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using Rill.Sph.Core;
+
+namespace Rill.Sph.Host.Validation
+{
+    /// <summary>
+    /// validate --compare-devices: the first substep of every case's scene on the case's device and on the CPU device
+    /// (BurstComputeDevice), each from a fresh solver, compared particle by particle. Issue 19 asks for 1e-5 after one
+    /// step; the differences measure relative to the scale of each quantity: positions in h, velocities in the largest
+    /// speed (or g dt, for fluid starting at rest), pressures in the largest pressure (or rho0 g h).
+    /// </summary>
+    public sealed class DeviceAgreement : IDisposable
+    {
+        public const double Limit = 1e-5;
+
+        public sealed class Comparison
+        {
+            public string Case;
+            public int Particles;
+            public PressureMethod Method;
+            public double Position, Velocity, Pressure, Density;
+            public string Problem;
+
+            public double Worst => Problem != null ? double.PositiveInfinity : Math.Max(Math.Max(Position, Velocity), Math.Max(Pressure, Density));
+        }
+
+        readonly IComputeDevice cpu;
+        public readonly List<Comparison> Comparisons = new List<Comparison>();
+
+        public DeviceAgreement(IComputeDevice cpu) => this.cpu = cpu;
+
+        public void Compare(IComputeDevice device, FluidScene scene, string caseName)
+        {
+            FluidSettings settings = scene.Settings;
+            var c = new Comparison { Case = caseName, Method = settings.Method };
+            Comparisons.Add(c);
+            ParticleState expected, actual;
+            using (var reference = new FluidSolver(device, scene.Clone()))
+            {
+                reference.Step(1);
+                expected = reference.ReadState();
+            }
+            using (var candidate = new FluidSolver(cpu, scene.Clone()))
+            {
+                candidate.Step(1);
+                actual = candidate.ReadState();
+            }
+            c.Particles = expected.Count;
+            if (actual.Count != expected.Count || !actual.Ids.SequenceEqual(expected.Ids))
+            {
+                c.Problem = $"{actual.Count} particles on the CPU device against {expected.Count}";
+                return;
+            }
+
+            float h = settings.SmoothingRadius, rho0 = settings.RestDensity;
+            double g = settings.Gravity.Length();
+            double speed = Math.Max(expected.Velocities.Max(v => Xyz(v).Length()), g * settings.TimeStep);
+            double pressure = Math.Max(expected.Pressures.Max(Math.Abs), rho0 * g * h);
+            for (int i = 0; i < expected.Count; i++)
+            {
+                c.Position = Math.Max(c.Position, (Xyz(actual.Positions[i]) - Xyz(expected.Positions[i])).Length() / h);
+                c.Velocity = Math.Max(c.Velocity, (Xyz(actual.Velocities[i]) - Xyz(expected.Velocities[i])).Length() / speed);
+                c.Pressure = Math.Max(c.Pressure, Math.Abs(actual.Pressures[i] - expected.Pressures[i]) / pressure);
+                c.Density = Math.Max(c.Density, Math.Abs(actual.Densities[i] - expected.Densities[i]) / rho0);
+            }
+            // A NaN on either side compares as no difference above; it must not pass.
+            if (double.IsNaN(c.Position + c.Velocity + c.Pressure + c.Density) ||
+                expected.Positions.Concat(actual.Positions).Any(p => float.IsNaN(p.X + p.Y + p.Z)))
+                c.Problem = "NaN";
+        }
+
+        /// <summary>One row for each case that opened solvers, its worst comparison; a check, each quantity within Limit.</summary>
+        public IEnumerable<CaseResult> Rows(string deviceName)
+        {
+            foreach (IGrouping<string, Comparison> group in Comparisons.GroupBy(c => c.Case))
+            {
+                Comparison worst = group.OrderByDescending(c => c.Worst).First();
+                string measured = worst.Problem ??
+                    $"x {worst.Position:E1} h, v {worst.Velocity:E1}, p {worst.Pressure:E1}, rho {worst.Density:E1} ({worst.Method}, {worst.Particles} p.)";
+                yield return new CaseResult($"devices: {group.Key}, first substep, CPU against {deviceName} ({group.Count()} scenes)",
+                    measured, $"each <= {Limit:E0}", worst.Worst <= Limit)
+                {
+                    Data =
+                    {
+                        ["scenes"] = group.Select(c => new Dictionary<string, object>
+                        {
+                            ["method"] = c.Method.ToString(), ["particles"] = c.Particles, ["position"] = c.Position, ["velocity"] = c.Velocity,
+                            ["pressure"] = c.Pressure, ["density"] = c.Density, ["problem"] = c.Problem,
+                        }).ToList(),
+                    },
+                };
+            }
+        }
+
+        static Vector3 Xyz(Vector4 v) => new Vector3(v.X, v.Y, v.Z);
+
+        public void Dispose() => cpu.Dispose();
+    }
+}
