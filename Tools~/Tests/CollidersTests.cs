@@ -7,9 +7,16 @@ using Rill.Sph.Core;
 
 namespace Rill.Sph.Tests.Host
 {
-    /// <summary>Colliders on the Vulkan device: held by pressure, not by the clamp; moved along; paid for only when present.</summary>
+    /// <summary>Colliders on both devices: held by pressure, not by the clamp; moved along; paid for only when present.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class CollidersTests
     {
+        readonly string deviceName;
+
+        public CollidersTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         // Water falling 5 cm onto a sphere that rests on the floor of a small tank. At the default Courant number
         // of 0.25 a substep moves the fastest particle s/2, across the contact layer (s/4), and the container's own
         // floor lets particles through to the clamp (Documentation~/methods.md, "Open problems"); at 0.1 it holds.
@@ -31,7 +38,7 @@ namespace Rill.Sph.Tests.Host
         public void WaterFallingOnASphereIsHeldByPressure()
         {
             FluidScene scene = DropOnASphere(Ball);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             double inside = 0, nearest = double.MaxValue;
             while (solver.SimulatedTime < 0.25)
             {
@@ -58,7 +65,7 @@ namespace Rill.Sph.Tests.Host
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.3f, 0.06f, 0.08f))));
             var paddle = FluidCollider.Box(new Vector3(0.05f, 0.06f, 0.04f), new Vector3(0.01f, 0.05f, 0.03f)).Moving(new Vector3(0.5f, 0, 0));
             scene.Colliders.Add(paddle);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             while (solver.SimulatedTime < 0.2)
                 solver.Step(10);
 
@@ -82,7 +89,7 @@ namespace Rill.Sph.Tests.Host
         public void ThePistonsImpulseIsTheMomentumItGivesTheWater()
         {
             // No gravity, a tube along x: the only force along x on the water is the piston's.
-            var (momentum, impulse, catches, particles, _) = Rill.Sph.Host.Validation.ColliderCases.Piston(Gpu.Device, Rill.Sph.Host.Validation.CaseSize.Small);
+            var (momentum, impulse, catches, particles, _) = Rill.Sph.Host.Validation.ColliderCases.Piston(Device, Rill.Sph.Host.Validation.CaseSize.Small);
             TestContext.Progress.WriteLine($"piston impulse {impulse:E4} N s, water momentum {momentum:E4} kg m/s, {catches} clamp catches");
             Assert.That(catches, Is.Zero, "no clamp changed the momentum");
             double mass = 1000 * 1e-6 * particles;   // rho0 s^3 each, s = 1 cm at the small size
@@ -93,7 +100,7 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void SetCollidersRefusesABadOneByName()
         {
-            using var solver = new FluidSolver(Gpu.Device, DropOnASphere());
+            using var solver = new FluidSolver(Device, DropOnASphere());
             var bad = new[] { Ball, FluidCollider.Capsule(Vector3.One, 0, 0.1f, Quaternion.Identity) };
             var e = Assert.Throws<FluidSettingsException>(() => solver.SetColliders(bad));
             Assert.That(e.Problems.Select(p => p.Parameter), Is.EqualTo(new[] { "colliders[1].Radius" }));
@@ -109,7 +116,7 @@ namespace Rill.Sph.Tests.Host
         {
             int Moves(params FluidCollider[] colliders)
             {
-                var device = new CountingDevice(Gpu.Device);
+                var device = new CountingDevice(Device);
                 using var solver = new FluidSolver(device, DropOnASphere(colliders));
                 device.Dispatches.Clear();
                 solver.Step(3);

@@ -12,8 +12,15 @@ namespace Rill.Sph.Tests.Host
     /// arrays, so a sort whose order within a cell follows the GPU's atomics gives different rounding,
     /// which the dynamics then amplify.
     /// </summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class DeterminismTests
     {
+        readonly string deviceName;
+
+        public DeterminismTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         const int Steps = 60;
 
         // About 2,000 particles thrown at a wall, so that they leave their cells and crowd the ones by the
@@ -26,9 +33,9 @@ namespace Rill.Sph.Tests.Host
             return scene;
         }
 
-        static (ParticleState state, uint[] slots) Run(NeighbourSort sort)
+        (ParticleState state, uint[] slots) Run(NeighbourSort sort)
         {
-            using var solver = new FluidSolver(Gpu.Device, ThrownBlock(sort));
+            using var solver = new FluidSolver(Device, ThrownBlock(sort));
             solver.Step(Steps);
             var slots = new uint[solver.ParticleCount];
             solver.Ids.GetData(slots);

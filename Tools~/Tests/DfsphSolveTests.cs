@@ -7,8 +7,15 @@ using Rill.Sph.Core;
 namespace Rill.Sph.Tests.Host
 {
     /// <summary>Dfsph's two solves: their relaxed Jacobi iteration converges at every h the settings accept.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class DfsphSolveTests
     {
+        readonly string deviceName;
+
+        public DfsphSolveTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         /// <summary>
         /// CubicLattice.JacobiBound is the largest eigenvalue of D^-1 A by its Fourier symbol; a power iteration of the
         /// operator itself (Apply's push, then Residual's rate) on a periodic 16^3 lattice, whose wave vectors are every
@@ -72,7 +79,7 @@ namespace Rill.Sph.Tests.Host
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.5f, 1f, 0.5f)), Jitter = 0, Settings = FluidSettings.Water(0.05f) };
             scene.Settings.SmoothingRadius = ratio * scene.Settings.ParticleSpacing;
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.5f, 0.5f, 0.5f))));
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             // An exploding block shortens the step without end: 40 calls are 200 steps, eight times what rest needs.
             for (int call = 0; call < 40 && solver.SimulatedTime < 0.1; call++)
                 solver.Step(5);
@@ -106,7 +113,7 @@ namespace Rill.Sph.Tests.Host
         public void ABlockAtHalfItsSpacingExpandsCalmly()
         {
             FluidScene scene = Compressed(0.5f, 4e-3f, adaptive: true);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step(5);
             ParticleState state = solver.ReadState();
             FluidDiagnostics d = FluidDiagnostics.Measure(state, scene.Settings, scene.Container);
@@ -125,7 +132,7 @@ namespace Rill.Sph.Tests.Host
         public void TheSolveDecompressesAtARateWhateverTheStep()
         {
             FluidScene scene = Compressed(0.9f, 5e-5f, adaptive: false);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step(20);
             ParticleState state = solver.ReadState();
             double bound = DfsphConstants.MaxDecompressionRate * scene.Settings.SmoothingRadius;
@@ -168,7 +175,7 @@ namespace Rill.Sph.Tests.Host
                 var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(0.3f, 0.9f, 0.3f)), Jitter = 0, Settings = FluidSettings.Water(0.05f) };
                 scene.Settings.Dfsph.ChebyshevRho = rho;
                 scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.3f, 0.6f, 0.3f))));
-                using var solver = new FluidSolver(Gpu.Device, scene);
+                using var solver = new FluidSolver(Device, scene);
                 double worst = 0;
                 while (solver.SimulatedTime < 0.2)
                 {

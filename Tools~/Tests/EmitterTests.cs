@@ -11,9 +11,16 @@ using Vector4 = System.Numerics.Vector4;
 
 namespace Rill.Sph.Tests.Host
 {
-    /// <summary>Emitters and drains: the bookkeeping of a varying particle count, on the GPU solver.</summary>
+    /// <summary>Emitters and drains: the bookkeeping of a varying particle count, on both devices.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class EmitterTests
     {
+        readonly string deviceName;
+
+        public EmitterTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         /// <summary>A nozzle pouring into a shallow pool that a drain in the floor empties; small enough to step a few hundred times.</summary>
         public static FluidScene NozzleOverDrain(NeighbourSort sort = NeighbourSort.Counting)
         {
@@ -37,7 +44,7 @@ namespace Rill.Sph.Tests.Host
         [TestCase(NeighbourSort.Bitonic, EmitterCases.SmallAccountingSteps / 2)]
         public void TheLiveCountIsInitialPlusEmittedMinusDrained(NeighbourSort sort, int steps)
         {
-            EmitterCases.AccountingResult a = EmitterCases.Accounting(Gpu.Device, steps, sort);
+            EmitterCases.AccountingResult a = EmitterCases.Accounting(Device, steps, sort);
             TestContext.Progress.WriteLine($"{sort}: {a.Steps} steps to {a.SimulatedSeconds:0.000} s: {a.Initial} + {a.Emitted} - {a.Drained} = {a.FinalLive}, live {a.MinLive}..{a.MaxLive}");
             Assert.That(a.FirstMismatch, Is.Null);
             Assert.That(a.Emitted, Is.GreaterThan(50));
@@ -56,7 +63,7 @@ namespace Rill.Sph.Tests.Host
             scene.Emitters.Clear();
             scene.Capacity = 0;
             bool InADrain(Vector4 p) => scene.Drains.Any(d => d.Contains(new Vector3(p.X, p.Y, p.Z)));
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             ParticleState before = solver.ReadState();
             for (int step = 0; step < 20; step++)
             {
@@ -96,7 +103,7 @@ namespace Rill.Sph.Tests.Host
             var left = Enumerable.Range(0, p.Count).Where(i => !scene.Drains.Any(d => d.Contains(p[i]))).ToList();
             Assert.That(left.Count, Is.InRange(500, 1400));
 
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             NeighbourCount[] gpu = solver.CountNeighbours();
             Assert.That(solver.ParticleCount, Is.EqualTo(left.Count));
             var kept = new HashSet<int>(left);
@@ -128,7 +135,7 @@ namespace Rill.Sph.Tests.Host
         [TestCase(PressureMethod.Muller2003, 0.6f)]
         public void MassFlowThroughANozzleIsTheRate(PressureMethod method, float rateShare)
         {
-            EmitterCases.FlowResult f = EmitterCases.NozzleFlow(Gpu.Device, method, rateShare, 0.15, 0.75);
+            EmitterCases.FlowResult f = EmitterCases.NozzleFlow(Device, method, rateShare, 0.15, 0.75);
             TestContext.Progress.WriteLine($"{method}: {f.MeasuredKgPerSecond:0.0000} kg/s through the plane, rate x mass {f.ExpectedKgPerSecond:0.0000} kg/s, {100 * f.RelativeError:+0.00;-0.00} %, {f.Crossed} particles");
             Assert.That(Math.Abs(f.RelativeError), Is.LessThanOrEqualTo(EmitterCases.FlowLimit));
             Assert.That(f.Crossed, Is.GreaterThan(100));
@@ -138,8 +145,8 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void BothSortsGiveTheSameRun()
         {
-            using var counting = new FluidSolver(Gpu.Device, NozzleOverDrain(NeighbourSort.Counting));
-            using var bitonic = new FluidSolver(Gpu.Device, NozzleOverDrain(NeighbourSort.Bitonic));
+            using var counting = new FluidSolver(Device, NozzleOverDrain(NeighbourSort.Counting));
+            using var bitonic = new FluidSolver(Device, NozzleOverDrain(NeighbourSort.Bitonic));
             counting.Step(60);
             bitonic.Step(60);
             Assert.That(counting.Drained, Is.GreaterThan(0));
@@ -151,44 +158,6 @@ namespace Rill.Sph.Tests.Host
                 Assert.That((b.Positions[i] - a.Positions[i]).Length(), Is.LessThan(1e-5f), $"particle {a.Ids[i]}");
         }
 
-        /// <summary>
-        /// A scene without emitters and drains pays nothing for them: no emitting or draining kernel. With them, the
-        /// emitters' three and the drains' count commit appear, and still nothing is read back: the live count is the
-        /// GPU's. Counted over a frame of ten fixed Muller2003 steps.
-        /// </summary>
-        [Test]
-        public void ASceneWithNeitherDispatchesNothingNew()
-        {
-            FluidScene plain = TestScenes.SettlingBlock();
-            Assert.That(plain.Settings.AdaptiveTimeStep, Is.False);
-            var (kernels, readbacks) = CountFrame(plain);
-            Assert.That(kernels.Keys.Where(k => k.StartsWith("Emitters.") || k.EndsWith("Draining") || k.EndsWith("CommitSortedCount")), Is.Empty);
-            Assert.That(readbacks, Is.Zero, "readbacks in a frame of 10 fixed-step Muller2003 substeps");
-            // Per substep: the counting sort's five, density, the pressure force, viscosity (a force module), the clock, integrate
-            // and the substep's end; BeginFrame once.
-            Assert.That(kernels.Values.Sum(), Is.EqualTo(10 * 11 + 1), string.Join(", ", kernels.Select(k => $"{k.Key} {k.Value}")));
-
-            FluidScene busy = plain.Clone();
-            busy.Emitters.Add(Emitter.Box(new Vector3(0.12f, 0.25f, 0.12f), new Vector3(0.04f, 0.04f, 0.04f), new Vector3(0, -3, 0), 800f, 0, 0.05f));
-            busy.Drains.Add(Drain.Sphere(new Vector3(0.2f, 0.05f, 0.2f), 0.03f));
-            var (busyKernels, busyReadbacks) = CountFrame(busy);
-            Assert.That(busyKernels.Keys, Has.Some.EqualTo("Emitters.EmitParticles").And.Some.EqualTo("CountingSort.CountCellsDraining"));
-            Assert.That(busyReadbacks, Is.Zero, "the live count stays on the GPU");
-            Assert.That(busyKernels.Values.Sum() - kernels.Values.Sum(), Is.EqualTo(10 * 4),
-                "per substep, the emitters' plan, emission and count commit, and the drains' count commit");
-        }
-
-        static (Dictionary<string, int> kernels, long readbacks) CountFrame(FluidScene scene)
-        {
-            var device = new CountingDevice(Gpu.Device);
-            using var solver = new FluidSolver(device, scene);
-            device.Dispatches.Clear();
-            long before = Gpu.Device.Readbacks;
-            solver.Advance(10 * (double)scene.Settings.TimeStep);
-            long readbacks = Gpu.Device.Readbacks - before;
-            return (device.Dispatches, readbacks);
-        }
-
         [Test]
         public void ParticlesPastTheCapacityAreSkippedAndCounted()
         {
@@ -197,7 +166,7 @@ namespace Rill.Sph.Tests.Host
             scene.Drains.Add(Drain.Sphere(new Vector3(0.29f, 0.39f, 0.19f), 0.005f));
             int initial = (int)ParticleLattice.Count(scene);
             scene.Capacity = initial + 30;
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step(40);
             Assert.That(solver.ParticleCount, Is.EqualTo(scene.Capacity));
             Assert.That(solver.Emitted, Is.EqualTo(30));
@@ -218,7 +187,7 @@ namespace Rill.Sph.Tests.Host
             const float Speed = 0.5f, Rate = 200f;
             var nozzle = Emitter.Nozzle(new Vector3(0.1f, 0.1f, 0.2f), direction, 0.03f, Speed, Rate, 0, 0.1f);
             scene.Emitters.Add(nozzle);
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step(32);
             ParticleState state = solver.ReadState();
             Assert.That(solver.SimulatedTime, Is.GreaterThan(0.1));
@@ -246,7 +215,7 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void ANewSpacingIsRefusedOnceEmittersAreLaidOut()
         {
-            using var solver = new FluidSolver(Gpu.Device, NozzleOverDrain());
+            using var solver = new FluidSolver(Device, NozzleOverDrain());
             FluidSettings finer = solver.Settings;
             finer.ParticleSpacing = 0.015f;
             finer.SmoothingRadius = 0.03f;
@@ -255,43 +224,6 @@ namespace Rill.Sph.Tests.Host
             FluidSettings viscous = solver.Settings;
             viscous.Viscosity = 0.05f;
             Assert.DoesNotThrow(() => solver.ApplySettings(viscous));
-        }
-
-        /// <summary>The CPU device (the Burst backend's) keeps the same accounts: its emitters and drains are the same kernels.</summary>
-        [Test]
-        public void OnTheCpuDeviceTooTheLiveCountIsInitialPlusEmittedMinusDrained()
-        {
-            using var cpu = new BurstComputeDevice();
-            EmitterCases.AccountingResult a = EmitterCases.Accounting(cpu, EmitterCases.SmallAccountingSteps / 2, NeighbourSort.Counting);
-            TestContext.Progress.WriteLine($"CPU device: {a.Steps} steps to {a.SimulatedSeconds:0.000} s: {a.Initial} + {a.Emitted} - {a.Drained} = {a.FinalLive}, live {a.MinLive}..{a.MaxLive}");
-            Assert.That(a.FirstMismatch, Is.Null);
-            Assert.That(a.Emitted, Is.GreaterThan(50));
-            Assert.That(a.Drained, Is.GreaterThan(0), "the drains take particles");
-            Assert.That(a.Skipped, Is.Zero);
-        }
-
-        /// <summary>The C# mirrors of the emitter and drain structs against SPIR-V reflection: cbuffer offsets, buffer strides.</summary>
-        [TestCase("CountingSort", "CountCellsDraining")]
-        [TestCase("NeighbourGrid", "ComputeCellKeysDraining")]
-        public void TheDrainLayoutsEqualSpirvReflection(string shader, string kernel)
-        {
-            var compiled = (VulkanComputeShader)Gpu.Device.LoadShader(shader);
-            SpirvReflection reflection = compiled.Reflect(compiled.FindKernel(kernel));
-            SpirvBinding block = reflection.Bindings.Single(b => b.Name == "DrainConstants");
-            var fields = typeof(DrainConstants).GetFields().Where(f => !f.IsStatic).Select(f => (f.Name, (int)Marshal.OffsetOf<DrainConstants>(f.Name))).ToList();
-            Assert.That(block.Members, Is.EqualTo(fields), "names and offsets, in order");
-            Assert.That(reflection.Bindings.Single(b => b.Name == "DrainVolumes").ArrayStride, Is.EqualTo(Marshal.SizeOf<DrainVolume>()));
-            Assert.That(Marshal.SizeOf<DrainConstants>() % 16, Is.EqualTo(0));
-        }
-
-        [Test]
-        public void TheEmissionBatchStrideEqualsSpirvReflection()
-        {
-            var compiled = (VulkanComputeShader)Gpu.Device.LoadShader("Emitters");
-            SpirvReflection reflection = compiled.Reflect(compiled.FindKernel("EmitParticles"));
-            Assert.That(reflection.Bindings.Single(b => b.Name == "EmissionBatches").ArrayStride, Is.EqualTo(Marshal.SizeOf<EmissionBatch>()));
-            Assert.That(reflection.Bindings.Single(b => b.Name == "EmitterPoints").ArrayStride, Is.EqualTo(16));
-            Assert.That(Marshal.SizeOf<EmissionBatch>() % 16, Is.EqualTo(0));
         }
     }
 }

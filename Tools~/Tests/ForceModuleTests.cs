@@ -10,8 +10,15 @@ namespace Rill.Sph.Tests.Host
     /// The non-pressure forces as modules (NonPressureForces): each substep of every method adds each module's force once
     /// into Forces, cleared by the sort, and a scene without a force runs none of its kernels.
     /// </summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class ForceModuleTests
     {
+        readonly string deviceName;
+
+        public ForceModuleTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         const int Substeps = 3;
 
         // Muller2003's settling block, or the cubic-spline methods' block against the floor and two walls, moving.
@@ -49,9 +56,9 @@ namespace Rill.Sph.Tests.Host
             return reference.Forces;
         }
 
-        static (ParticleState state, Dictionary<string, int> dispatches) Run(FluidScene scene)
+        (ParticleState state, Dictionary<string, int> dispatches) Run(FluidScene scene)
         {
-            var device = new CountingDevice(Gpu.Device);
+            var device = new CountingDevice(Device);
             using var solver = new FluidSolver(device, scene);
             device.Dispatches.Clear();
             solver.Step(Substeps);

@@ -15,8 +15,15 @@ namespace Rill.Sph.Tests.Host
     /// list and are searched in the cells anyway. (NeighbourSearchTests compares the neighbour sets with
     /// brute force.)
     /// </summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class NeighbourListTests
     {
+        readonly string deviceName;
+
+        public NeighbourListTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         const int Steps = 12;
 
         // A moving block, and a clump of 40 particles within h / 4 in the middle of one row of cells, which puts
@@ -41,7 +48,7 @@ namespace Rill.Sph.Tests.Host
         public void ListedAndSearchedNeighboursGiveIdenticalParticles(PressureMethod method)
         {
             ParticleState listed, searched;
-            using (var solver = new FluidSolver(Gpu.Device, BlockAndClump(method)))
+            using (var solver = new FluidSolver(Device, BlockAndClump(method)))
             {
                 Assert.That(solver.NeighbourListWords, Is.GreaterThan(0), "the list is on by default for these settings");
                 solver.Step();
@@ -50,7 +57,7 @@ namespace Rill.Sph.Tests.Host
                 solver.Step(Steps - 1);
                 listed = solver.ReadState();
             }
-            using (var solver = new FluidSolver(Gpu.Device, BlockAndClump(method)) { ListNeighbours = false })
+            using (var solver = new FluidSolver(Device, BlockAndClump(method)) { ListNeighbours = false })
             {
                 Assert.That(solver.NeighbourListWords, Is.EqualTo(0));
                 solver.Step(Steps);

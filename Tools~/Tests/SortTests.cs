@@ -4,18 +4,22 @@ using System.Linq;
 using System.Numerics;
 using NUnit.Framework;
 using Rill.Sph.Core;
-using Rill.Sph.Host.Vulkan;
 
 namespace Rill.Sph.Tests.Host
 {
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class SortTests
     {
+        readonly string deviceName;
+
+        public SortTests(string deviceName) => this.deviceName = deviceName;
+
         public enum Keys { Random, AllEqual, Reversed }
 
         [Test]
         public void BitonicSortEqualsArraySort([Values(1, 2, 3, 255, 256, 257, 4097, 65536)] int count, [Values] Keys pattern)
         {
-            VulkanComputeDevice device = Gpu.Device;
+            IComputeDevice device = Devices.Named(deviceName);
             int padded = PairSorter.PaddedCount(count);
             var random = new Random(count * 3 + (int)pattern);
             var keys = new uint[padded];
@@ -57,7 +61,7 @@ namespace Rill.Sph.Tests.Host
             foreach (IComputeBuffer b in buffers) b.Dispose();
         }
 
-        static IComputeBuffer Buffer(VulkanComputeDevice device, List<IComputeBuffer> buffers, ComputeBufferKind kind, int n, int stride)
+        static IComputeBuffer Buffer(IComputeDevice device, List<IComputeBuffer> buffers, ComputeBufferKind kind, int n, int stride)
         {
             IComputeBuffer b = device.CreateBuffer(kind, n, stride);
             buffers.Add(b);
@@ -65,7 +69,7 @@ namespace Rill.Sph.Tests.Host
         }
 
         /// <summary>A frame schedule of the test's own, its buffers released with the others.</summary>
-        static FrameSchedule Frame(VulkanComputeDevice device, ParticleBuffers p, List<IComputeBuffer> buffers) =>
+        static FrameSchedule Frame(IComputeDevice device, ParticleBuffers p, List<IComputeBuffer> buffers) =>
             new FrameSchedule(device, p, (kind, n, stride) => Buffer(device, buffers, kind, n, stride));
 
         public enum Cells { Random, OneCell, Reversed, Runs }
@@ -89,7 +93,7 @@ namespace Rill.Sph.Tests.Host
         [TestCase(70000, 3 * 1024 * 1024 + 5, Cells.Random)]
         public void CountingSortIsStable(int count, int cellCount, Cells pattern)
         {
-            VulkanComputeDevice device = Gpu.Device;
+            IComputeDevice device = Devices.Named(deviceName);
             var random = new Random(count + cellCount + (int)pattern);
             // A row of cells along x, h = 1 and a quarter-h cell width: cell k holds x in [k/4, (k+1)/4).
             var container = new Box(Vector3.Zero, new Vector3(cellCount / 4f, 1, 1));
