@@ -6,9 +6,16 @@ using Rill.Sph.Host.Validation;
 
 namespace Rill.Sph.Tests.Host
 {
-    /// <summary>The small versions of `rill validate`'s cases.</summary>
+    /// <summary>The small versions of `rill validate`'s cases, on both devices.</summary>
+    [TestFixture(Devices.Vulkan), TestFixture(Devices.Cpu)]
     public class ValidationTests
     {
+        readonly string deviceName;
+
+        public ValidationTests(string deviceName) => this.deviceName = deviceName;
+
+        IComputeDevice Device => Devices.Named(deviceName);
+
         /// <summary>
         /// Müller's averaged pressure force, -sum m (p_i + p_j) / (2 rho_j) grad W, for a linear pressure
         /// field on a cubic lattice: the share of the true gradient it produces. The p_i half cancels
@@ -34,7 +41,7 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void TheTankSettlesWithTheHydrostaticPressureTheSeedMethodPredicts()
         {
-            Cases.TankResult tank = Cases.Tank(Gpu.Device, CaseSize.Small, ValidateCommand.DefaultTankStiffness);
+            Cases.TankResult tank = Cases.Tank(Device, CaseSize.Small, ValidateCommand.DefaultTankStiffness);
             double predicted = 1 / AveragedForceShareOfGradient(1.7);
             TestContext.Progress.WriteLine($"tank: slope {tank.PressureSlope:0.000} (seed predicts {predicted:0.000}), " +
                                            $"density error {tank.MeanDensityError:P3}, speed RMS {tank.RmsSpeed:0.0000} max {tank.ResidualSpeed:0.0000} m/s");
@@ -54,7 +61,7 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void TheDamBreakFrontAdvancesLikeTheExperimentWithinItsKnownLag()
         {
-            Cases.DamBreakResult dam = Cases.DamBreak(Gpu.Device, Cases.DamBreakScene(CaseSize.Small));
+            Cases.DamBreakResult dam = Cases.DamBreak(Device, Cases.DamBreakScene(CaseSize.Small));
             TestContext.Progress.WriteLine($"dam break: {dam.Particles} particles, front error mean {dam.MeanError:P1} max {dam.MaxError:P1}");
             Assert.That(dam.Final.NanCount + dam.Final.OutsideCount, Is.EqualTo(0));
             Assert.That(dam.Front.First().Z, Is.EqualTo(1.0).Within(0.05), "the front starts at the column's edge");
@@ -70,7 +77,7 @@ namespace Rill.Sph.Tests.Host
         {
             // 2,048 particles to T = 3. Measured on lavapipe: the front 9.3 % ahead of Martin & Moyce on average
             // (14.5 % at most), mean compression 0.07 %, 3.6 density and 1.4 divergence iterations per step.
-            Cases.DamBreakResult dam = Cases.DamBreak(Gpu.Device, Cases.DamBreakScene(CaseSize.Small, method: PressureMethod.Dfsph));
+            Cases.DamBreakResult dam = Cases.DamBreak(Device, Cases.DamBreakScene(CaseSize.Small, method: PressureMethod.Dfsph));
             TestContext.Progress.WriteLine($"Dfsph dam break: {dam.Particles} particles, front error mean {dam.MeanError:P1} max {dam.MaxError:P1}, " +
                                            $"compression {dam.Final.MeanCompression:P3}, penetrations {dam.Final.Penetrations}");
             Assert.That(dam.Final.NanCount + dam.Final.OutsideCount, Is.EqualTo(0));
@@ -86,8 +93,8 @@ namespace Rill.Sph.Tests.Host
         {
             foreach (var (name, scene, duration, speedScale) in HardCases.All())
             {
-                HardCases.Outcome plain = HardCases.Run(Gpu.Device, name, scene.Clone(), duration, speedScale, adaptive: false);
-                HardCases.Outcome guarded = HardCases.Run(Gpu.Device, name, scene.Clone(), duration, speedScale, adaptive: true);
+                HardCases.Outcome plain = HardCases.Run(Device, name, scene.Clone(), duration, speedScale, adaptive: false);
+                HardCases.Outcome guarded = HardCases.Run(Device, name, scene.Clone(), duration, speedScale, adaptive: true);
                 TestContext.Progress.WriteLine($"{name}: fixed {plain.Summary}; adaptive {guarded.Summary}");
                 Assert.That(plain.Healthy, Is.True, name + " with a fixed step: " + plain.Summary);
                 Assert.That(guarded.Finished && guarded.Healthy, Is.True, name + " with the adaptive step: " + guarded.Summary);
@@ -101,13 +108,13 @@ namespace Rill.Sph.Tests.Host
             foreach (string name in new[] { "very high stiffness (k = 1e6)", "time step 1.5x the stability limit" })
             {
                 var (_, scene, duration, speedScale) = cases[name];
-                HardCases.Outcome plain = HardCases.Run(Gpu.Device, name, scene.Clone(), duration, speedScale, adaptive: false);
+                HardCases.Outcome plain = HardCases.Run(Device, name, scene.Clone(), duration, speedScale, adaptive: false);
                 Assert.That(plain.Rejected, Does.Contain("TimeStep").And.Contain("stability limit"), name);
-                HardCases.Outcome guarded = HardCases.Run(Gpu.Device, name, scene.Clone(), duration, speedScale, adaptive: true);
+                HardCases.Outcome guarded = HardCases.Run(Device, name, scene.Clone(), duration, speedScale, adaptive: true);
                 Assert.That(guarded.Finished && guarded.Healthy, Is.True, name + ": " + guarded.Summary);
             }
             var (_, atLimit, d, scale) = cases["time step at the stability limit"];
-            HardCases.Outcome limit = HardCases.Run(Gpu.Device, "at the limit", atLimit.Clone(), d, scale, adaptive: false);
+            HardCases.Outcome limit = HardCases.Run(Device, "at the limit", atLimit.Clone(), d, scale, adaptive: false);
             Assert.That(limit.Calm, Is.True, "a fixed step at the limit runs: " + limit.Summary);
         }
 
@@ -118,7 +125,7 @@ namespace Rill.Sph.Tests.Host
             scene = scene.Clone();
             scene.Settings.AdaptiveTimeStep = true;
             scene.Settings.TimeStep = 0.01f;
-            using var solver = new FluidSolver(Gpu.Device, scene);
+            using var solver = new FluidSolver(Device, scene);
             solver.Step();
             double h = scene.Settings.SmoothingRadius, c = scene.Settings.SoundSpeed;
             Assert.That(solver.SimulatedTime, Is.LessThanOrEqualTo(scene.Settings.CourantNumber * h / (c + 20) * 1.001), "the jet's speed shortens the first step");
@@ -132,7 +139,7 @@ namespace Rill.Sph.Tests.Host
         [Test]
         public void ALightBoxFloatsAndAHeavyOneSinks()
         {
-            ColliderCases.Floating light = ColliderCases.Float(Gpu.Device, 500, 0.3), heavy = ColliderCases.Float(Gpu.Device, 2000, 0.3);
+            ColliderCases.Floating light = ColliderCases.Float(Device, 500, 0.3), heavy = ColliderCases.Float(Device, 2000, 0.3);
             foreach (ColliderCases.Floating f in new[] { light, heavy })
                 TestContext.Progress.WriteLine($"box of {f.BodyDensity} kg/m^3: draught {1000 * f.Draught:F1} mm (Archimedes {1000 * f.ArchimedesDraught:F1}), " +
                     $"bottom {1000 * f.BottomAboveFloor:F1} mm above the floor, speed {f.FinalSpeed:F3} m/s; {f.Particles} p., {f.Steps} steps, {f.WallSeconds:F0} s");
@@ -146,7 +153,7 @@ namespace Rill.Sph.Tests.Host
         {
             foreach (var (name, scene, duration) in ColliderCases.All(CaseSize.Small))
             {
-                ColliderCases.Outcome o = ColliderCases.Run(Gpu.Device, name, scene, duration);
+                ColliderCases.Outcome o = ColliderCases.Run(Device, name, scene, duration);
                 TestContext.Progress.WriteLine($"{name}: {o.Particles} p., {o.Steps} steps, {o.ColliderPenetrations} pen. in colliders, " +
                     $"{o.ColliderSprayContacts} spray, {o.WallPenetrations} at the walls, {o.MostInsideAtASample} inside at a sample, {o.WallSeconds:F1} s");
                 Assert.That(o.Final.NanCount, Is.Zero, name);
