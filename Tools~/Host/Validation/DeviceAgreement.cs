@@ -10,7 +10,7 @@ namespace Rill.Sph.Host.Validation
     /// validate --compare-devices: the first substep of every case's scene on the case's device and on the CPU device
     /// (BurstComputeDevice), each from a fresh solver, compared particle by particle. Issue 19 asks for 1e-5 after one
     /// step; the differences measure relative to the scale of each quantity: positions in h, velocities in the largest
-    /// speed (or g dt, for fluid starting at rest), pressures in the largest pressure (or rho0 g h).
+    /// speed (or g dt, for fluid starting at rest), pressures in the largest pressure (or rho0 g h), densities in rho0.
     /// </summary>
     public sealed class DeviceAgreement : IDisposable
     {
@@ -57,8 +57,13 @@ namespace Rill.Sph.Host.Validation
 
             float h = settings.SmoothingRadius, rho0 = settings.RestDensity;
             double g = settings.Gravity.Length();
-            double speed = Math.Max(expected.Velocities.Max(v => Xyz(v).Length()), g * settings.TimeStep);
-            double pressure = Math.Max(expected.Pressures.Max(Math.Abs), rho0 * g * h);
+            // Scales that are never zero: a scene may start empty (a nozzle) and without gravity at rest (a piston), and then
+            // one spacing per step is the speed that matters, rho0 times its square the pressure.
+            double dt = settings.TimeStep, unitSpeed = h / dt;
+            double speed = Math.Max(expected.Velocities.Select(v => (double)Xyz(v).Length()).DefaultIfEmpty(0).Max(), g * dt);
+            double pressure = Math.Max(expected.Pressures.Select(p => (double)Math.Abs(p)).DefaultIfEmpty(0).Max(), rho0 * g * h);
+            if (speed == 0) speed = unitSpeed;
+            if (pressure == 0) pressure = rho0 * unitSpeed * unitSpeed;
             for (int i = 0; i < expected.Count; i++)
             {
                 c.Position = Math.Max(c.Position, (Xyz(actual.Positions[i]) - Xyz(expected.Positions[i])).Length() / h);
