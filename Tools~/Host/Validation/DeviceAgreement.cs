@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.IO;
 using System.Linq;
 using System.Numerics;
 using Rill.Sph.Core;
@@ -28,15 +29,27 @@ namespace Rill.Sph.Host.Validation
         }
 
         readonly IComputeDevice cpu;
+        readonly TextWriter log;
         public readonly List<Comparison> Comparisons = new List<Comparison>();
 
-        public DeviceAgreement(IComputeDevice cpu) => this.cpu = cpu;
+        /// <summary>Compares on cpu, and writes each comparison to log as it is made (the rows come at the end).</summary>
+        public DeviceAgreement(IComputeDevice cpu, TextWriter log)
+        {
+            this.cpu = cpu;
+            this.log = log;
+        }
 
         public void Compare(IComputeDevice device, FluidScene scene, string caseName)
         {
+            Comparison c = Measure(device, scene, caseName);
+            Comparisons.Add(c);
+            log.WriteLine($"         devices: {caseName}: {Describe(c)}");
+        }
+
+        Comparison Measure(IComputeDevice device, FluidScene scene, string caseName)
+        {
             FluidSettings settings = scene.Settings;
             var c = new Comparison { Case = caseName, Method = settings.Method };
-            Comparisons.Add(c);
             ParticleState expected, actual;
             using (var reference = new FluidSolver(device, scene.Clone()))
             {
@@ -52,7 +65,7 @@ namespace Rill.Sph.Host.Validation
             if (actual.Count != expected.Count || !actual.Ids.SequenceEqual(expected.Ids))
             {
                 c.Problem = $"{actual.Count} particles on the CPU device against {expected.Count}";
-                return;
+                return c;
             }
 
             float h = settings.SmoothingRadius, rho0 = settings.RestDensity;
@@ -75,7 +88,11 @@ namespace Rill.Sph.Host.Validation
             if (double.IsNaN(c.Position + c.Velocity + c.Pressure + c.Density) ||
                 expected.Positions.Concat(actual.Positions).Any(p => float.IsNaN(p.X + p.Y + p.Z)))
                 c.Problem = "NaN";
+            return c;
         }
+
+        static string Describe(Comparison c) => c.Problem ??
+            $"x {c.Position:E1} h, v {c.Velocity:E1}, p {c.Pressure:E1}, rho {c.Density:E1} ({c.Method}, {c.Particles} p.)";
 
         /// <summary>One row for each case that opened solvers, its worst comparison; a check, each quantity within Limit.</summary>
         public IEnumerable<CaseResult> Rows(string deviceName)
@@ -83,10 +100,8 @@ namespace Rill.Sph.Host.Validation
             foreach (IGrouping<string, Comparison> group in Comparisons.GroupBy(c => c.Case))
             {
                 Comparison worst = group.OrderByDescending(c => c.Worst).First();
-                string measured = worst.Problem ??
-                    $"x {worst.Position:E1} h, v {worst.Velocity:E1}, p {worst.Pressure:E1}, rho {worst.Density:E1} ({worst.Method}, {worst.Particles} p.)";
                 yield return new CaseResult($"devices: {group.Key}, first substep, CPU against {deviceName} ({group.Count()} scenes)",
-                    measured, $"each <= {Limit:E0}", worst.Worst <= Limit)
+                    Describe(worst), $"each <= {Limit:E0}", worst.Worst <= Limit)
                 {
                     Data =
                     {

@@ -39,7 +39,7 @@ namespace Rill.Sph.Host.Validation
             outDir = OutputFolder.Prepare(outDir).Path;
 
             using IComputeDevice device = Commands.OpenDevice(deviceName);
-            using DeviceAgreement agreement = compareDevices ? new DeviceAgreement(Commands.OpenDevice("cpu")) : null;
+            using DeviceAgreement agreement = compareDevices ? new DeviceAgreement(Commands.OpenDevice("cpu"), stdout) : null;
             stdout.WriteLine($"device: {device.Name} ({Commands.DeviceType(device)}); {size.ToString().ToLowerInvariant()} cases" +
                              (compareDevices ? "; each case's first substep also on the CPU device" : ""));
             Runner.Agreement = agreement;
