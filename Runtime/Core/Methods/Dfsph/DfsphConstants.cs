@@ -1,27 +1,10 @@
 using System;
-using System.Runtime.InteropServices;
 
 namespace Rill.Sph.Core
 {
-    /// <summary>The cbuffer DfsphConstants of Shaders/Methods/Dfsph/DfsphConstants.hlsl, field for field.</summary>
-    [StructLayout(LayoutKind.Sequential)]
-    public struct DfsphConstants
+    /// <summary>The constants of the Dfsph kernels beside the cbuffer's fields (DfsphConstants.g.cs, from DfsphSettings.Constants).</summary>
+    public partial struct DfsphConstants
     {
-        public float MaxDensityError;
-        public float MaxDivergenceError;
-        public float WarmStart;
-        public uint MaxIterations;
-
-        public uint MinDensityIterations;
-        public uint MinDivergenceIterations;
-        public float DivergenceWarmStart;
-        public uint SparseNeighbours;
-
-        public float Relaxation;
-        public float ChebyshevRho;
-        public uint ChebyshevStart;
-        public uint DfsphPadding0;
-
         /// <summary>
         /// omega = min(1/2, RelaxationMargin / CubicLattice.JacobiBound(h / s)), the share of each Jacobi correction both
         /// solves take: 1/2 up to h = 2 s (0.497 there), 0.32 at 2.5 s, 0.19 at 3 s. Every lattice mode then shrinks by at
@@ -56,23 +39,6 @@ namespace Rill.Sph.Core
             return Math.Min(0.5, RelaxationMargin / bound);
         }
 
-        public static DfsphConstants Create(FluidSettings settings)
-        {
-            DfsphSettings s = settings.Dfsph;
-            return new DfsphConstants
-        {
-            MaxDensityError = s.MaxDensityError,
-            MaxDivergenceError = s.MaxDivergenceError,
-            WarmStart = s.WarmStart,
-            MaxIterations = (uint)s.MaxIterations,
-            MinDensityIterations = (uint)s.MinDensityIterations,
-            MinDivergenceIterations = (uint)s.MinDivergenceIterations,
-            DivergenceWarmStart = s.DivergenceWarmStart,
-            SparseNeighbours = (uint)DfsphSettings.SparseNeighbours(settings.SmoothingRadius / settings.ParticleSpacing),
-            Relaxation = (float)RelaxationFor(settings.SmoothingRadius / settings.ParticleSpacing),
-            ChebyshevRho = s.ChebyshevRho,
-            ChebyshevStart = (uint)s.ChebyshevStart,
-            };
-        }
+        public static DfsphConstants Create(FluidSettings settings) => DfsphSettings.Constants.Pack<DfsphConstants>(settings);
     }
 }
