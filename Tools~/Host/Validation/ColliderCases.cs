@@ -72,7 +72,7 @@ namespace Rill.Sph.Host.Validation
 
         public static Outcome Run(IComputeDevice device, string name, FluidScene scene, double duration)
         {
-            using var solver = Runner.Open(device, scene);
+            using var solver = Runner.Open(device, scene, "colliders: " + name);
             var outcome = new Outcome { Case = name, Particles = solver.ParticleCount };
             ParticleState last = null;
             outcome.WallSeconds = Runner.Run(device, solver, duration, duration / 20, (t, state) =>

@@ -123,7 +123,7 @@ namespace Rill.Sph.Host.Validation
                 outcome.Rejected = string.Join("; ", problems);
                 return outcome;
             }
-            using var solver = Runner.Open(device, scene);
+            using var solver = Runner.Open(device, scene, "hard: " + name);
             ParticleState last = null;
             outcome.WallSeconds = Runner.Run(device, solver, duration, duration / 20, (t, state) =>
             {

@@ -86,7 +86,7 @@ namespace Rill.Sph.Host.Validation
             var scene = new FluidScene { Container = new Box(Vector3.Zero, new Vector3(5 * a, 2.5f * a, deep * s)), Settings = settings, Jitter = 0 };
             scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(a, 2 * a, deep * s))));
             double timeScale = Math.Sqrt(2 * G / a);
-            using var solver = Runner.Open(device, scene);
+            using var solver = Runner.Open(device, scene, "walls: " + name);
             var result = new FrontResult { Name = name, Particles = solver.ParticleCount, Ratio = ratio, Spacing = s };
             result.WallSeconds = Runner.Run(device, solver, untilT / timeScale, 0.1 / timeScale, (t, state) =>
             {
