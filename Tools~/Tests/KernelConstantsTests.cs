@@ -2,6 +2,7 @@ using System;
 using System.IO;
 using System.Linq;
 using System.Text;
+using System.Numerics;
 using System.Text.RegularExpressions;
 using NUnit.Framework;
 using Rill.Sph.Core;
@@ -15,41 +16,61 @@ namespace Rill.Sph.Tests.Host
     /// </summary>
     public class KernelConstantsTests
     {
+        /// <summary>One declaration: where it is and where its files go, and its fields (padding included) in order.</summary>
         public sealed class Block
         {
-            public KernelConstants Constants;
-            public string Owner, CSharp, Hlsl;
-            public override string ToString() => Constants.Name;
+            public string Name, Declaration, CSharp, Hlsl;
+            public (string hlsl, string csharp, string name, string doc)[] Fields;
+            public override string ToString() => Name;
+
+            public static Block Of<T>(KernelConstants<T> k, string declaration, string csharp, string hlsl) => new Block
+            {
+                Name = k.Name, Declaration = declaration, CSharp = csharp, Hlsl = hlsl,
+                Fields = k.Fields.Select(f => (Types[f.Kind].hlsl, Types[f.Kind].csharp, f.Name, f.Doc))
+                    .Concat(Enumerable.Range(0, k.PaddedWords - k.FieldWords).Select(i => ("uint", "uint", k.PaddingName(i), (string)null)))
+                    .ToArray(),
+            };
         }
+
+        static readonly System.Collections.Generic.Dictionary<ConstantKind, (string hlsl, string csharp)> Types = new System.Collections.Generic.Dictionary<ConstantKind, (string, string)>
+        {
+            [ConstantKind.Float] = ("float", "float"), [ConstantKind.Uint] = ("uint", "uint"), [ConstantKind.Float4] = ("float4", "Vector4"),
+        };
 
         static readonly Block[] Blocks =
         {
-            new Block { Constants = DfsphSettings.Constants, Owner = nameof(DfsphSettings), CSharp = "Runtime/Core/Methods/Dfsph/DfsphConstants.g.cs",
-                        Hlsl = "Runtime/Shaders/Methods/Dfsph/DfsphConstants.hlsl" },
-            new Block { Constants = WcsphSettings.Constants, Owner = nameof(WcsphSettings), CSharp = "Runtime/Core/Methods/Wcsph/WcsphConstants.g.cs",
-                        Hlsl = "Runtime/Shaders/Methods/Wcsph/WcsphConstants.hlsl" },
+            Block.Of(FluidConstants.Declaration, "FluidConstants.Declaration", "Runtime/Core/FluidConstants.g.cs", "Runtime/Shaders/Common/FluidConstants.cs.hlsl"),
+            Block.Of(DfsphSettings.Constants, "DfsphSettings.Constants", "Runtime/Core/Methods/Dfsph/DfsphConstants.g.cs",
+                "Runtime/Shaders/Methods/Dfsph/DfsphConstants.cs.hlsl"),
+            Block.Of(WcsphSettings.Constants, "WcsphSettings.Constants", "Runtime/Core/Methods/Wcsph/WcsphConstants.g.cs",
+                "Runtime/Shaders/Methods/Wcsph/WcsphConstants.cs.hlsl"),
         };
 
         static string Generated(Block b) =>
-            $"Generated from Rill.Sph.Core.{b.Owner}.Constants by KernelConstantsTests (RILL_REGENERATE=1 rewrites it); edit the declaration, not this file.";
+            $"Generated from Rill.Sph.Core.{b.Declaration} by KernelConstantsTests (RILL_REGENERATE=1 rewrites it); edit the declaration, not this file.";
 
-        static (string type, string name, string doc)[] Fields(KernelConstants k) =>
-            k.Fields.Select(f => (f.Kind == KernelConstants.Kind.Float ? "float" : "uint", f.Name, f.Doc))
-                .Concat(Enumerable.Range(0, k.PaddedCount - k.Fields.Count).Select(i => ("uint", k.PaddingName(i), (string)null)))
-                .ToArray();
+        // A blank line between 16-byte rows, as the hand-written cbuffers had.
+        static bool RowStart(Block b, int index)
+        {
+            int words = 0;
+            for (int i = 0; i < index; i++)
+                words += b.Fields[i].hlsl == "float4" ? 4 : 1;
+            return index > 0 && words % 4 == 0 && (b.Fields[index].hlsl != "float4" || b.Fields[index - 1].hlsl != "float4");
+        }
 
         public static string CSharp(Block b)
         {
             var text = new StringBuilder();
-            text.Append($"// {Generated(b)}\nusing System.Runtime.InteropServices;\n\nnamespace Rill.Sph.Core\n{{\n");
-            text.Append($"    /// <summary>The cbuffer {b.Constants.Name} of {b.Hlsl.Replace("Runtime/", "")}, field for field.</summary>\n");
-            text.Append($"    [StructLayout(LayoutKind.Sequential)]\n    public partial struct {b.Constants.Name}\n    {{\n");
-            var fields = Fields(b.Constants);
-            for (int i = 0; i < fields.Length; i++)
+            bool vectors = b.Fields.Any(f => f.csharp == "Vector4");
+            text.Append($"// {Generated(b)}\n{(vectors ? "using System.Numerics;\n" : "")}using System.Runtime.InteropServices;\n\nnamespace Rill.Sph.Core\n{{\n");
+            text.Append($"    /// <summary>The cbuffer {b.Name} of {b.Hlsl.Replace("Runtime/", "")}, field for field.</summary>\n");
+            text.Append($"    [StructLayout(LayoutKind.Sequential)]\n    public partial struct {b.Name}\n    {{\n");
+            for (int i = 0; i < b.Fields.Length; i++)
             {
-                if (i > 0 && i % 4 == 0) text.Append('\n');
-                if (fields[i].doc != null) text.Append($"        /// <summary>{Escape(fields[i].doc)}</summary>\n");
-                text.Append($"        public {fields[i].type} {fields[i].name};\n");
+                var f = b.Fields[i];
+                if (RowStart(b, i)) text.Append('\n');
+                if (f.doc != null) text.Append($"        /// <summary>{Escape(f.doc)}</summary>\n");
+                text.Append($"        public {f.csharp} {f.name};\n");
             }
             text.Append("    }\n}\n");
             return text.ToString();
@@ -57,15 +78,15 @@ namespace Rill.Sph.Tests.Host
 
         public static string Hlsl(Block b)
         {
-            string guard = "RILL_" + Regex.Replace(b.Constants.Name, "(?<=[a-z])(?=[A-Z])", "_").ToUpperInvariant() + "_INCLUDED";
+            string guard = "RILL_" + Regex.Replace(b.Name, "(?<=[a-z])(?=[A-Z])", "_").ToUpperInvariant() + "_CS_INCLUDED";
             var text = new StringBuilder();
-            text.Append($"#ifndef {guard}\n#define {guard}\n\n// {Generated(b)}\ncbuffer {b.Constants.Name}\n{{\n");
-            var fields = Fields(b.Constants);
-            for (int i = 0; i < fields.Length; i++)
+            text.Append($"#ifndef {guard}\n#define {guard}\n\n// {Generated(b)}\ncbuffer {b.Name}\n{{\n");
+            for (int i = 0; i < b.Fields.Length; i++)
             {
-                if (i > 0 && i % 4 == 0) text.Append('\n');
-                string declaration = $"    {fields[i].type,-5} {fields[i].name};";
-                text.Append(fields[i].doc == null ? declaration : $"{declaration,-36}// {fields[i].doc}").Append('\n');
+                var f = b.Fields[i];
+                if (RowStart(b, i)) text.Append('\n');
+                string declaration = $"    {f.hlsl,-6} {f.name};";
+                text.Append(f.doc == null ? declaration : $"{declaration,-36}// {f.doc}").Append('\n');
             }
             text.Append("};\n\n#endif\n");
             return text.ToString();
@@ -85,7 +106,7 @@ namespace Rill.Sph.Tests.Host
                     File.WriteAllText(path, expected);
                     held = expected;
                 }
-                Assert.That(held, Is.EqualTo(expected), $"{relative} differs from {b.Owner}.Constants; it should read:\n{expected}");
+                Assert.That(held, Is.EqualTo(expected), $"{relative} differs from {b.Declaration}; it should read:\n{expected}");
             }
         }
 
@@ -101,19 +122,42 @@ namespace Rill.Sph.Tests.Host
             settings.Wcsph.SoundSpeed = 12f;
             AssertFields(DfsphSettings.Constants, DfsphConstants.Create(settings), settings);
             AssertFields(WcsphSettings.Constants, WcsphConstants.Create(settings), settings);
+            var container = new Box(Vector3.Zero, new Vector3(0.4f, 0.3f, 0.2f));
+            var grid = new CellGrid(container, settings.SmoothingRadius);
+            AssertFields(FluidConstants.Declaration, FluidConstants.Create(settings, container, grid, 1000, 3),
+                new FluidConstants.Inputs(settings, container, grid, 1000, 3));
+            Assert.That(FluidConstants.Create(settings, container, grid, 1000, 3).BoxMax, Is.EqualTo(new Vector4(0.4f, 0.3f, 0.2f, 0)));
+            Assert.That(FluidConstants.Create(settings, container, grid, 1000, 3).ColliderCount, Is.EqualTo(3u));
             Assert.That(DfsphConstants.Create(settings).MaxIterations, Is.EqualTo(77u));
             Assert.That(DfsphConstants.Create(settings).SparseNeighbours, Is.EqualTo((uint)DfsphSettings.SparseNeighbours(2.5)));
             Assert.That(WcsphConstants.Create(settings).TaitStiffness, Is.EqualTo(settings.RestDensity * 144f / 7f).Within(1e-6).Percent);
         }
 
-        static void AssertFields<T>(KernelConstants k, T packed, FluidSettings settings)
+        static void AssertFields<T, TInputs>(KernelConstants<TInputs> k, T packed, TInputs inputs)
         {
-            foreach (KernelConstants.Field f in k.Fields)
+            foreach (KernelConstants<TInputs>.Field f in k.Fields)
             {
+                var expected = new uint[f.Words];
+                f.Write(inputs, expected);
                 object value = typeof(T).GetField(f.Name).GetValue(packed);
-                uint bits = value is float x ? (uint)BitConverter.SingleToInt32Bits(x) : (uint)value;
-                Assert.That(bits, Is.EqualTo(f.Bits(settings)), $"{k.Name}.{f.Name}");
+                uint[] bits = value switch
+                {
+                    float x => new[] { Bits(x) },
+                    Vector4 v => new[] { Bits(v.X), Bits(v.Y), Bits(v.Z), Bits(v.W) },
+                    _ => new[] { (uint)value },
+                };
+                Assert.That(bits, Is.EqualTo(expected), $"{k.Name}.{f.Name}");
             }
+        }
+
+        static uint Bits(float x) => (uint)BitConverter.SingleToInt32Bits(x);
+
+        [Test]
+        public void AFloat4MustStartARow()
+        {
+            var e = Assert.Throws<ArgumentException>(() => new KernelConstants<FluidSettings>("Bad",
+                KernelConstants<FluidSettings>.Field.Float("A", s => 0), KernelConstants<FluidSettings>.Field.Float4("B", s => Vector4.Zero)));
+            Assert.That(e.Message, Does.Contain("Bad.B").And.Contain("16-byte row"));
         }
 
         [Test]

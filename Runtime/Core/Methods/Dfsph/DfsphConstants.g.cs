@@ -3,7 +3,7 @@ using System.Runtime.InteropServices;
 
 namespace Rill.Sph.Core
 {
-    /// <summary>The cbuffer DfsphConstants of Shaders/Methods/Dfsph/DfsphConstants.hlsl, field for field.</summary>
+    /// <summary>The cbuffer DfsphConstants of Shaders/Methods/Dfsph/DfsphConstants.cs.hlsl, field for field.</summary>
     [StructLayout(LayoutKind.Sequential)]
     public partial struct DfsphConstants
     {

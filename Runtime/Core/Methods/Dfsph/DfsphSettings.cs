@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using Constant = Rill.Sph.Core.KernelConstants<Rill.Sph.Core.FluidSettings>.Field;
 
 namespace Rill.Sph.Core
 {
@@ -51,26 +52,26 @@ namespace Rill.Sph.Core
 
         /// <summary>
         /// The cbuffer DfsphConstants of Dfsph.compute, in its order: a setting the kernels read is a field here too
-        /// (DfsphConstants.g.cs and DfsphConstants.hlsl are generated from it).
+        /// (DfsphConstants.g.cs and DfsphConstants.cs.hlsl are generated from it).
         /// </summary>
-        public static readonly KernelConstants Constants = new KernelConstants("DfsphConstants",
-            KernelConstants.Field.Float(nameof(MaxDensityError), s => s.Dfsph.MaxDensityError,
+        public static readonly KernelConstants<FluidSettings> Constants = new KernelConstants<FluidSettings>("DfsphConstants",
+            Constant.Float(nameof(MaxDensityError), s => s.Dfsph.MaxDensityError,
                 "stop: mean residual of rho* / rho0 - 1 (Complementarity in Dfsph.compute)"),
-            KernelConstants.Field.Float(nameof(MaxDivergenceError), s => s.Dfsph.MaxDivergenceError, "stop: dt * mean residual of D(rho / rho0) / Dt"),
-            KernelConstants.Field.Float(nameof(WarmStart), s => s.Dfsph.WarmStart,
+            Constant.Float(nameof(MaxDivergenceError), s => s.Dfsph.MaxDivergenceError, "stop: dt * mean residual of D(rho / rho0) / Dt"),
+            Constant.Float(nameof(WarmStart), s => s.Dfsph.WarmStart,
                 "share of the last substep's pressure the constant-density solve starts from"),
-            KernelConstants.Field.Uint(nameof(MaxIterations), s => (uint)s.Dfsph.MaxIterations, "most iterations of either solve"),
-            KernelConstants.Field.Uint(nameof(MinDensityIterations), s => (uint)s.Dfsph.MinDensityIterations, "fewest iterations of the constant-density solve"),
-            KernelConstants.Field.Uint(nameof(MinDivergenceIterations), s => (uint)s.Dfsph.MinDivergenceIterations, "fewest iterations of the divergence-free solve"),
-            KernelConstants.Field.Float(nameof(DivergenceWarmStart), s => s.Dfsph.DivergenceWarmStart,
+            Constant.Uint(nameof(MaxIterations), s => (uint)s.Dfsph.MaxIterations, "most iterations of either solve"),
+            Constant.Uint(nameof(MinDensityIterations), s => (uint)s.Dfsph.MinDensityIterations, "fewest iterations of the constant-density solve"),
+            Constant.Uint(nameof(MinDivergenceIterations), s => (uint)s.Dfsph.MinDivergenceIterations, "fewest iterations of the divergence-free solve"),
+            Constant.Float(nameof(DivergenceWarmStart), s => s.Dfsph.DivergenceWarmStart,
                 "share of the last substep's pressure the divergence-free solve starts from"),
-            KernelConstants.Field.Uint("SparseNeighbours", s => (uint)SparseNeighbours(s.SmoothingRadius / s.ParticleSpacing),
+            Constant.Uint("SparseNeighbours", s => (uint)SparseNeighbours(s.SmoothingRadius / s.ParticleSpacing),
                 "fewer neighbours (images included) and the divergence-free solve leaves a particle out"),
-            KernelConstants.Field.Float("Relaxation", s => (float)DfsphConstants.RelaxationFor(s.SmoothingRadius / s.ParticleSpacing),
+            Constant.Float("Relaxation", s => (float)DfsphConstants.RelaxationFor(s.SmoothingRadius / s.ParticleSpacing),
                 "omega: the share of each Jacobi correction both solves take (DfsphConstants.RelaxationFor)"),
-            KernelConstants.Field.Float(nameof(ChebyshevRho), s => s.Dfsph.ChebyshevRho,
+            Constant.Float(nameof(ChebyshevRho), s => s.Dfsph.ChebyshevRho,
                 "the Chebyshev semi-iteration's spectral radius estimate; 0: plain Jacobi"),
-            KernelConstants.Field.Uint(nameof(ChebyshevStart), s => (uint)s.Dfsph.ChebyshevStart, "plain rounds before the semi-iteration starts"));
+            Constant.Uint(nameof(ChebyshevStart), s => (uint)s.Dfsph.ChebyshevStart, "plain rounds before the semi-iteration starts"));
 
         public const int MaxIterationLimit = 1000;
 

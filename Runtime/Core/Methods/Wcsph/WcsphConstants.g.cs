@@ -3,7 +3,7 @@ using System.Runtime.InteropServices;
 
 namespace Rill.Sph.Core
 {
-    /// <summary>The cbuffer WcsphConstants of Shaders/Methods/Wcsph/WcsphConstants.hlsl, field for field.</summary>
+    /// <summary>The cbuffer WcsphConstants of Shaders/Methods/Wcsph/WcsphConstants.cs.hlsl, field for field.</summary>
     [StructLayout(LayoutKind.Sequential)]
     public partial struct WcsphConstants
     {

@@ -1,4 +1,5 @@
 using System;
+using Constant = Rill.Sph.Core.KernelConstants<Rill.Sph.Core.FluidSettings>.Field;
 
 namespace Rill.Sph.Core
 {
@@ -18,9 +19,9 @@ namespace Rill.Sph.Core
                 "about ten times the largest flow speed; the step shrinks as 1 / c.", unit: "m/s"),
         };
 
-        /// <summary>The cbuffer WcsphConstants of Wcsph.compute (WcsphConstants.g.cs and WcsphConstants.hlsl are generated from it).</summary>
-        public static readonly KernelConstants Constants = new KernelConstants("WcsphConstants",
-            KernelConstants.Field.Float("TaitStiffness", s => s.Wcsph.TaitStiffness(s.RestDensity), "B = rho0 c^2 / 7"));
+        /// <summary>The cbuffer WcsphConstants of Wcsph.compute (WcsphConstants.g.cs and WcsphConstants.cs.hlsl are generated from it).</summary>
+        public static readonly KernelConstants<FluidSettings> Constants = new KernelConstants<FluidSettings>("WcsphConstants",
+            Constant.Float("TaitStiffness", s => s.Wcsph.TaitStiffness(s.RestDensity), "B = rho0 c^2 / 7"));
 
         /// <summary>The Tait exponent gamma of Becker &amp; Teschner 2007.</summary>
         public const float Exponent = 7f;
