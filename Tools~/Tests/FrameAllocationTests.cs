@@ -1,6 +1,8 @@
 using System;
+using System.Runtime;
 using NUnit.Framework;
 using Rill.Sph.Core;
+using Unity.Jobs;
 
 namespace Rill.Sph.Tests.Host
 {
@@ -28,6 +30,45 @@ namespace Rill.Sph.Tests.Host
                 Frame(solver, impulses, angular);
             long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
             Assert.That(allocated, Is.Zero, "bytes allocated by 20 warm frames");
+        }
+
+        /// <summary>
+        /// The same frames on the CPU device, which runs them: the device's dispatches and readbacks, the scheduler and the
+        /// jobs' Execute calls (on every thread) allocate nothing. The stand-in job system's own bytes (boxed jobs, safety
+        /// records, the thread pool's tasks), which Unity's native scheduler does not allocate, are counted apart by the
+        /// stand-in and left out. Inside a no-GC region: the stand-in's garbage brings a collection every few frames, and
+        /// around a collection a few hundred bytes land outside the stand-in's count (seen on .NET 10, cause not found).
+        /// </summary>
+        [Test]
+        public void AWarmFrameOnTheCpuDeviceAllocatesNothing()
+        {
+            using var device = new BurstComputeDevice();
+            var (scene, _) = FrameTests.EveryFeature();
+            using var solver = new FluidSolver(device, scene);
+            var impulses = new System.Numerics.Vector3[scene.Colliders.Count];
+            var angular = new System.Numerics.Vector3[scene.Colliders.Count];
+            for (int f = 0; f < 10; f++)
+                Frame(solver, impulses, angular);
+            Assert.That(GC.TryStartNoGCRegion(200_000_000), "a no-GC region of 200 MB");
+            long allocated, standIn, jobs, dispatches = device.Dispatches;
+            try
+            {
+                Frame(solver, impulses, angular);
+                long before = GC.GetAllocatedBytesForCurrentThread(), ownBefore = StandInAllocations.Own, jobsBefore = StandInAllocations.Jobs;
+                for (int f = 0; f < 20; f++)
+                    Frame(solver, impulses, angular);
+                standIn = StandInAllocations.Own - ownBefore;
+                allocated = GC.GetAllocatedBytesForCurrentThread() - before - standIn;
+                jobs = StandInAllocations.Jobs - jobsBefore;
+            }
+            finally
+            {
+                if (GCSettings.LatencyMode == GCLatencyMode.NoGCRegion) GC.EndNoGCRegion();
+            }
+            TestContext.Progress.WriteLine($"20 warm frames, {device.Dispatches - dispatches} dispatches: {allocated} bytes by the device and the scheduler, " +
+                                           $"{jobs} by the jobs, {standIn} by the stand-in job system (not counted)");
+            Assert.That(allocated, Is.Zero, "bytes the device and the scheduler allocated in 20 warm frames");
+            Assert.That(jobs, Is.Zero, "bytes the jobs' Execute calls allocated in 20 warm frames, on every thread");
         }
 
         static void Frame(FluidSolver solver, System.Numerics.Vector3[] impulses, System.Numerics.Vector3[] angular)

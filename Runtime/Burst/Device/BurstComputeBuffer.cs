@@ -55,9 +55,9 @@ namespace Rill.Sph
             if (count <= 0 || first < 0 || (long)(first + count) * Stride > Bytes.Length)
                 throw new ArgumentOutOfRangeException(nameof(count), $"elements [{first}, {first + count}) of a buffer of {Count}");
             device.Finish();
-            var copy = new byte[count * Stride];
-            NativeArray<byte>.Copy(Bytes, first * Stride, copy, 0, copy.Length);
-            return new BurstReadback(copy);
+            BurstReadback read = device.RentReadback(count * Stride);
+            NativeArray<byte>.Copy(Bytes, first * Stride, read.Bytes, 0, count * Stride);
+            return read;
         }
 
         NativeArray<T> View<T>(int length, int first) where T : unmanaged
@@ -80,12 +80,28 @@ namespace Rill.Sph
         }
     }
 
-    /// <summary>A readback of the CPU device: the copy is made when it is asked for, after the work before it.</summary>
+    /// <summary>
+    /// A readback of the CPU device: the copy is made when it is asked for, after the work before it. It is read once:
+    /// GetData gives it back to the device, whose next RequestRead may hand it out again (a frame's reads allocate nothing).
+    /// </summary>
     sealed class BurstReadback : IComputeReadback
     {
-        readonly byte[] bytes;
+        readonly BurstComputeDevice device;
+        int length;
+        bool read;
 
-        public BurstReadback(byte[] bytes) => this.bytes = bytes;
+        public BurstReadback(BurstComputeDevice device) => this.device = device;
+
+        /// <summary>Room for the bytes of the read, kept from one use of the object to the next.</summary>
+        internal byte[] Bytes { get; private set; } = new byte[0];
+
+        /// <summary>Starts the object over for a read of length bytes.</summary>
+        internal void Open(int bytes)
+        {
+            if (Bytes.Length < bytes) Bytes = new byte[bytes];
+            length = bytes;
+            read = false;
+        }
 
         public bool Done => true;
         public bool HasError => false;
@@ -93,8 +109,11 @@ namespace Rill.Sph
         /// <summary>As much of data as the bytes read fill, as AsyncGPUReadbackRequest.GetData's view of them.</summary>
         public void GetData<T>(T[] data) where T : unmanaged
         {
-            Span<T> arrived = MemoryMarshal.Cast<byte, T>(bytes);
+            if (read) throw new InvalidOperationException("a readback of the CPU device is read once: its GetData gave it back to the device");
+            Span<T> arrived = MemoryMarshal.Cast<byte, T>(Bytes.AsSpan(0, length));
             arrived.Slice(0, Math.Min(arrived.Length, data.Length)).CopyTo(data);
+            read = true;
+            device.GiveBack(this);
         }
     }
 }

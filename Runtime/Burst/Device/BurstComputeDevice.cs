@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using Rill.Sph.Core;
 using Unity.Jobs;
 
@@ -15,6 +16,8 @@ namespace Rill.Sph
     {
         JobHandle queue;
         bool disposed;
+        // Readbacks their readers are done with, for the next requests.
+        readonly Stack<BurstReadback> spareReadbacks = new Stack<BurstReadback>();
 
         public string Name => $"CPU ({Environment.ProcessorCount} threads, Unity jobs)";
 
@@ -44,11 +47,23 @@ namespace Rill.Sph
             queue = default;
         }
 
-        internal void Enqueue(Func<JobHandle, JobHandle> schedule)
+        /// <summary>The last job dispatched, which the next one runs after.</summary>
+        internal JobHandle Queue => queue;
+
+        internal void Enqueue(JobHandle dispatched)
         {
-            queue = schedule(queue);
+            queue = dispatched;
             Dispatches++;
         }
+
+        internal BurstReadback RentReadback(int bytes)
+        {
+            BurstReadback read = spareReadbacks.Count > 0 ? spareReadbacks.Pop() : new BurstReadback(this);
+            read.Open(bytes);
+            return read;
+        }
+
+        internal void GiveBack(BurstReadback read) => spareReadbacks.Push(read);
 
         void ThrowIfDisposed()
         {

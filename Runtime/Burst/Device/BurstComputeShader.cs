@@ -13,18 +13,24 @@ namespace Rill.Sph
     {
         readonly BurstComputeDevice device;
         readonly BurstKernel[] kernels;
+        readonly BurstBinding[] bindings;
         readonly Dictionary<string, BurstComputeBuffer>[] buffers;
         readonly Dictionary<string, BurstComputeBuffer> constants = new Dictionary<string, BurstComputeBuffer>();
         readonly Dictionary<string, int> loose = new Dictionary<string, int>();
+        readonly uint[] indirectGroups = new uint[3];
 
         public BurstComputeShader(BurstComputeDevice device, string name, BurstKernel[] kernels)
         {
             this.device = device;
             Name = name;
             this.kernels = kernels;
+            bindings = new BurstBinding[kernels.Length];
             buffers = new Dictionary<string, BurstComputeBuffer>[kernels.Length];
             for (int k = 0; k < kernels.Length; k++)
+            {
+                bindings[k] = kernels[k].Bind();
                 buffers[k] = new Dictionary<string, BurstComputeBuffer>();
+            }
         }
 
         public string Name { get; }
@@ -59,10 +65,8 @@ namespace Rill.Sph
             // A kernel run per group sees groups (x, y) as Execute(x + ThreadGroupsX y); one run per thread, one row.
             if (groupsZ != 1 || (groupsY != 1 && !port.PerGroup))
                 throw new NotSupportedException($"{Name}.{port.Name}: its CPU port runs {(port.PerGroup ? "a plane" : "one row")} of thread groups, not ({groupsX}, {groupsY}, {groupsZ})");
-            var values = new Dictionary<string, int>(loose) { ["ThreadGroupsX"] = groupsX };
-            object job = BurstBinding.Fill(Name, port, buffers[kernel], constants, values);
-            int groups = checked(groupsX * groupsY);
-            device.Enqueue(after => port.Schedule(job, groups, after));
+            int executions = port.Executions(checked(groupsX * groupsY));
+            device.Enqueue(bindings[kernel].Schedule(Name, port, buffers[kernel], constants, loose, groupsX, executions, device.Queue));
         }
 
         public void DispatchIndirect(int kernel, IComputeBuffer arguments, int byteOffset)
@@ -72,9 +76,8 @@ namespace Rill.Sph
             if (arguments.Stride != 4)
                 throw new ArgumentException($"indirect arguments of stride {arguments.Stride}: the CPU device reads them as uints (stride 4)", nameof(arguments));
             // Completes the queue: the groups are what the kernels before it wrote.
-            var groups = new uint[3];
-            arguments.GetData(groups, byteOffset / 4);
-            Dispatch(kernel, checked((int)groups[0]), checked((int)groups[1]), checked((int)groups[2]));
+            arguments.GetData(indirectGroups, byteOffset / 4);
+            Dispatch(kernel, checked((int)indirectGroups[0]), checked((int)indirectGroups[1]), checked((int)indirectGroups[2]));
         }
 
         BurstKernel Kernel(int kernel)

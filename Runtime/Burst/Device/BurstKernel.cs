@@ -14,36 +14,35 @@ namespace Rill.Sph
         // Threads per batch of a parallel-for: enough work per batch that the scheduling costs little.
         const int ThreadsPerBatch = 64;
 
-        readonly Func<object, int, JobHandle, JobHandle> schedule;
+        readonly Func<BurstBinding> bind;
 
-        BurstKernel(string name, int threadGroupSizeX, bool perGroup, Type job, Func<object, int, JobHandle, JobHandle> schedule)
+        BurstKernel(string name, int threadGroupSizeX, bool perGroup, Func<BurstBinding> bind)
         {
             Name = name;
             ThreadGroupSizeX = threadGroupSizeX;
             PerGroup = perGroup;
-            Job = job;
-            this.schedule = schedule;
+            this.bind = bind;
         }
 
         public string Name { get; }
         public int ThreadGroupSizeX { get; }
         public bool PerGroup { get; }
-        public Type Job { get; }
 
         // setup fills what a kernel's entry point fixes where twin kernels share one job (which solve, which term),
         // as ComputeDivergenceResidual and ComputeDensityResidual call one function in Dfsph.compute.
 
         /// <summary>A kernel run per thread: numthreads(threads, 1, 1).</summary>
         public static BurstKernel PerThread<T>(string name, int threads, Func<T, T> setup = null) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, false, typeof(T), (job, n, after) => Prepared((T)job, setup).Schedule(n, ThreadsPerBatch, after));
+            => new BurstKernel(name, threads, false, () => new BurstBinding<T>(setup, ThreadsPerBatch));
 
         /// <summary>A kernel with group-shared memory, run per group of numthreads(threads, 1, 1).</summary>
         public static BurstKernel PerGroupOf<T>(string name, int threads, Func<T, T> setup = null) where T : struct, IJobParallelFor
-            => new BurstKernel(name, threads, true, typeof(T), (job, n, after) => Prepared((T)job, setup).Schedule(n, 1, after));
+            => new BurstKernel(name, threads, true, () => new BurstBinding<T>(setup, 1));
 
-        static T Prepared<T>(T job, Func<T, T> setup) => setup == null ? job : setup(job);
+        /// <summary>The kernel's job for one shader to bind.</summary>
+        public BurstBinding Bind() => bind();
 
-        public JobHandle Schedule(object job, int groups, JobHandle after)
-            => schedule(job, PerGroup ? groups : groups * ThreadGroupSizeX, after);
+        /// <summary>The Execute calls of a dispatch of groups thread groups.</summary>
+        public int Executions(int groups) => PerGroup ? groups : checked(groups * ThreadGroupSizeX);
     }
 }

@@ -18,6 +18,16 @@ namespace Unity.Jobs
                 throw new ArgumentOutOfRangeException(nameof(arrayLength), arrayLength, "the number of iterations must be >= 0");
             if (innerloopBatchCount <= 0)
                 throw new ArgumentOutOfRangeException(nameof(innerloopBatchCount), innerloopBatchCount, "the batch size must be >= 1");
+            long begun = StandInAllocations.Begin();
+            JobHandle handle = ScheduleBatches(jobData, arrayLength, innerloopBatchCount, dependsOn);
+            StandInAllocations.End(begun);
+            return handle;
+        }
+
+        // Apart from Schedule: the closure's captures are allocated on entry, inside the span StandInAllocations counts.
+        static JobHandle ScheduleBatches<T>(T jobData, int arrayLength, int innerloopBatchCount, JobHandle dependsOn)
+            where T : struct, IJobParallelFor
+        {
             JobFields fields = JobFields.Of(typeof(T));
             object scheduled = jobData;
             return ScheduledJob.Schedule(typeof(T).Name, scheduled, fields, dependsOn, job =>
@@ -28,8 +38,7 @@ namespace Unity.Jobs
                     int begin = batch * innerloopBatchCount;
                     int end = Math.Min(begin + innerloopBatchCount, arrayLength);
                     var copy = (IJobParallelFor)fields.ForJob(job.Name, RuntimeHelpers.GetObjectValue(scheduled), begin, end - 1);
-                    for (int i = begin; i < end; i++)
-                        copy.Execute(i);
+                    StandInAllocations.Execute(copy, begin, end);
                 });
             });
         }

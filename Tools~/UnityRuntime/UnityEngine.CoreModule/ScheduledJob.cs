@@ -58,6 +58,7 @@ namespace Unity.Jobs
         // too, and the first exception then reaches the caller of Complete, so that a test fails on it.
         public void Complete()
         {
+            long begun = StandInAllocations.Begin();
             var pending = new Stack<ScheduledJob>();
             for (ScheduledJob j = this; j != null && !j.done; j = j.Dependency)
                 pending.Push(j);
@@ -68,6 +69,7 @@ namespace Unity.Jobs
                 if (e != null && first == null)
                     first = ExceptionDispatchInfo.Capture(e);
             }
+            StandInAllocations.End(begun);
             first?.Throw();
         }
 
