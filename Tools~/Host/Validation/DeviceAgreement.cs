@@ -17,6 +17,9 @@ namespace Rill.Sph.Host.Validation
     {
         public const double Limit = 1e-5;
 
+        /// <summary>The most substeps an empty scene is stepped to its first particles.</summary>
+        public const int FirstParticlesWithin = 1000;
+
         public sealed class Comparison
         {
             public string Case;
@@ -25,6 +28,8 @@ namespace Rill.Sph.Host.Validation
             public double Position, Velocity, Pressure, Density;
             /// <summary>Each device's iterations of the substep's solves (density + divergence), where the method iterates.</summary>
             public string Iterations;
+            /// <summary>The substep compared: the first, or in a scene that starts empty the first with particles.</summary>
+            public int Substep;
             public string Problem;
 
             public double Worst => Problem != null ? double.PositiveInfinity : Math.Max(Math.Max(Position, Velocity), Math.Max(Pressure, Density));
@@ -52,20 +57,27 @@ namespace Rill.Sph.Host.Validation
         {
             FluidSettings settings = scene.Settings;
             var c = new Comparison { Case = caseName, Method = settings.Method };
+            // A scene that starts empty (a nozzle) is compared at its first substep with particles.
             ParticleState expected, actual;
+            int substeps = 0;
             using (var reference = new FluidSolver(device, scene.Clone()))
             {
-                reference.Step(1);
-                expected = reference.ReadState();
+                do
+                {
+                    reference.Step(1);
+                    substeps++;
+                    expected = reference.ReadState();
+                } while (expected.Count == 0 && substeps < FirstParticlesWithin);
                 c.Iterations = $"{reference.LastIterations.Density}+{reference.LastIterations.Divergence}";
             }
             using (var candidate = new FluidSolver(cpu, scene.Clone()))
             {
-                candidate.Step(1);
+                candidate.Step(substeps);
                 actual = candidate.ReadState();
                 string iterations = $"{candidate.LastIterations.Density}+{candidate.LastIterations.Divergence}";
                 if (iterations != c.Iterations) c.Iterations += " against " + iterations;
             }
+            c.Substep = substeps;
             c.Particles = expected.Count;
             if (actual.Count != expected.Count || !actual.Ids.SequenceEqual(expected.Ids))
             {
@@ -97,7 +109,7 @@ namespace Rill.Sph.Host.Validation
         }
 
         static string Describe(Comparison c) => c.Problem ??
-            $"x {c.Position:E1} h, v {c.Velocity:E1}, p {c.Pressure:E1}, rho {c.Density:E1} ({c.Method}, {c.Particles} p., it. {c.Iterations})";
+            $"x {c.Position:E1} h, v {c.Velocity:E1}, p {c.Pressure:E1}, rho {c.Density:E1} ({c.Method}, {c.Particles} p., it. {c.Iterations}{(c.Substep > 1 ? $", substep {c.Substep}" : "")})";
 
         /// <summary>
         /// One row for each case that opened solvers, its worst comparison: a target, each quantity within Limit. A target
@@ -119,7 +131,7 @@ namespace Rill.Sph.Host.Validation
                         ["scenes"] = group.Select(c => new Dictionary<string, object>
                         {
                             ["method"] = c.Method.ToString(), ["particles"] = c.Particles, ["position"] = c.Position, ["velocity"] = c.Velocity,
-                            ["pressure"] = c.Pressure, ["density"] = c.Density, ["iterations"] = c.Iterations, ["problem"] = c.Problem,
+                            ["pressure"] = c.Pressure, ["density"] = c.Density, ["iterations"] = c.Iterations, ["substep"] = c.Substep, ["problem"] = c.Problem,
                         }).ToList(),
                     },
                 };
