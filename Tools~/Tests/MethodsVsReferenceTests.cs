@@ -44,7 +44,7 @@ namespace Rill.Sph.Tests.Host
         }
 
         // The block with a still sphere in it and a tilted box sliding and turning through its side.
-        static FluidScene WithColliders(PressureMethod method)
+        internal static FluidScene WithColliders(PressureMethod method)
         {
             FluidScene scene = Block(method);
             scene.Colliders.Add(FluidCollider.Sphere(new Vector3(0.06f, 0.05f, 0.06f), 0.025f));
