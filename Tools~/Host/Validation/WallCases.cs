@@ -68,6 +68,21 @@ namespace Rill.Sph.Host.Validation
                 var errors = Experiments.MartinMoyce.Where(p => p.T <= 3).Select(p => (Interpolate(Front, p.T) - p.Z) / p.Z).ToList();
                 return (errors.Max(), -errors.Min());
             }
+
+            /// <summary>
+            /// Against the band of the two experiments (issue 18, item 7): at Martin &amp; Moyce's points up to T = 3, how far
+            /// the front runs ahead of the further of Martin &amp; Moyce and Koshizuka &amp; Oka (interpolated), as a share of it;
+            /// the experiments themselves differ by up to 9 % there.
+            /// </summary>
+            public double AheadOfTheExperiments()
+            {
+                var koshizukaOka = Experiments.KoshizukaOka.ToList();
+                return Experiments.MartinMoyce.Where(p => p.T <= 3).Select(p =>
+                {
+                    double upper = Math.Max(p.Z, Interpolate(koshizukaOka, p.T));
+                    return (Interpolate(Front, p.T) - upper) / upper;
+                }).Max();
+            }
         }
 
         /// <summary>
@@ -185,13 +200,14 @@ namespace Rill.Sph.Host.Validation
             {
                 FrontResult f = DamBreak(device, $"h = {ratio} s", 0.1f, size == CaseSize.Full ? 20 : 12, 8, ratio);
                 var (ahead, behind) = f.AgainstMartinMoyce();
+                double band = f.AheadOfTheExperiments();
                 yield return new CaseResult($"dam break at h = {ratio} s ({f.Particles} p.): front against Martin & Moyce",
-                    $"ahead {100 * ahead:0.#}% at most, behind {100 * Math.Max(behind, 0):0.#}% at most; {f.Catches} caught; {f.MeanDensityIterations:0.0}+{f.MeanDivergenceIterations:0.0} it./step",
+                    $"ahead {100 * ahead:0.#}% at most (of the experiments' band {100 * band:0.#}%), behind {100 * Math.Max(behind, 0):0.#}% at most; {f.Catches} caught; {f.MeanDensityIterations:0.0}+{f.MeanDivergenceIterations:0.0} it./step",
                     $"ahead <= {100 * AheadLimit}%, behind <= {100 * BehindLimit}%, 0 caught",
                     ahead <= AheadLimit && behind <= BehindLimit && f.Catches == 0)
                 {
                     Kind = CaseKind.Target,
-                    Data = { ["ratio"] = ratio, ["particles"] = f.Particles, ["ahead"] = ahead, ["behind"] = behind, ["catches"] = f.Catches,
+                    Data = { ["ratio"] = ratio, ["particles"] = f.Particles, ["ahead"] = ahead, ["aheadOfTheExperiments"] = band, ["behind"] = behind, ["catches"] = f.Catches,
                         ["front"] = f.Front.Select(p => new[] { p.T, p.Z }).ToList(), ["wallSeconds"] = f.WallSeconds, ["steps"] = f.Steps },
                 };
             }
