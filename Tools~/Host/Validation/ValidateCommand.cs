@@ -185,15 +185,18 @@ namespace Rill.Sph.Host.Validation
         /// <summary>
         /// The incompressible and weakly compressible methods on the tank and the dam break: reported as targets
         /// (issue 7's: DFSPH mean compression <= 0.1 %, pressure slope within 5 % of rho0 g, the front within 5 %
-        /// of Martin &amp; Moyce on average, no penetration), with the penetrations and spray contacts they had.
+        /// of Martin &amp; Moyce on average, no penetration), with the penetrations and spray contacts they had. Issue 18
+        /// holds the default method's slope to 2 % (TankSlopeLimit).
         /// </summary>
         public static IEnumerable<CaseResult> MethodRows(IComputeDevice device, PressureMethod method, CaseSize size)
         {
             string name = method.ToString();
             Cases.TankResult tank = Cases.Tank(device, CaseSize.Small, 0, method: method);
+            double slopeLimit = TankSlopeLimit(method);
             yield return new CaseResult($"{name} tank: pressure slope, compression, penetrations",
-                $"slope x{tank.PressureSlope:0.00}, compression {100 * tank.Final.MeanCompression:0.###}%, RMS {tank.RmsSpeed:0.###} m/s, pen. {tank.Final.Penetrations}",
-                "slope 0.95..1.05, <= 0.1%, 0", Math.Abs(tank.PressureSlope - 1) <= 0.05 && tank.Final.MeanCompression <= 0.001 && tank.Final.Penetrations == 0)
+                $"slope x{tank.PressureSlope:0.000}, compression {100 * tank.Final.MeanCompression:0.###}%, RMS {tank.RmsSpeed:0.###} m/s, pen. {tank.Final.Penetrations}",
+                $"slope {1 - slopeLimit:0.00}..{1 + slopeLimit:0.00}, <= 0.1%, 0",
+                Math.Abs(tank.PressureSlope - 1) <= slopeLimit && tank.Final.MeanCompression <= 0.001 && tank.Final.Penetrations == 0)
                 { Kind = CaseKind.Target, Data = TankData(tank) };
 
             Cases.DamBreakResult dam = Cases.DamBreak(device, Cases.DamBreakScene(size, method: method));
@@ -203,6 +206,9 @@ namespace Rill.Sph.Host.Validation
             { Kind = CaseKind.Target, Data = DamBreakData(dam) };
             yield return new CaseResult($"{name} dam break: no NaN, none outside", $"NaN {dam.Final.NanCount}, outside {dam.Final.OutsideCount}", "0, 0", Runner.Healthy(dam.Final));
         }
+
+        /// <summary>How far the tank's pressure slope may be from rho0 g: 2 % for Dfsph (issue 18), 5 % for Wcsph (issue 7).</summary>
+        public static double TankSlopeLimit(PressureMethod method) => method == PressureMethod.Dfsph ? 0.02 : 0.05;
 
         public static CaseResult MomentumRow((double drift, double scale, bool reachedWall) m) =>
             new CaseResult("conservation: momentum, free blob, 500 steps", $"|dP| = {m.drift / m.scale:E2} sum m|v|", $"<= {MomentumLimit:E0}",
