@@ -61,14 +61,8 @@ namespace Rill.Sph.Kernels
             var body = new Rate { C = c, SortedPositions = search.SortedPositions, SortedVelocities = sortedVelocities, Xi = xi, Vi = vi, M = m, Sum = dot(vi, boundary.xyz) - boundary.w };
             search.ForEach(i, xi, ref body);
             float rate = body.Sum;
-            if (m.mask != 0)
-            {
-                for (uint subset = 1; subset < Mirrors.Subsets; subset++)
-                {
-                    if (m.Mirrored(subset))
-                        rate += RateTerm(c, xi - m.Image(xi, subset), vi - Mirrors.ImageVelocity(vi, subset));
-                }
-            }
+            for (uint subset = m.mask; subset != 0; subset = m.Next(subset))
+                rate += RateTerm(c, xi - m.Image(xi, subset), vi - Mirrors.ImageVelocity(vi, subset));
             return rate;
         }
 
@@ -85,17 +79,11 @@ namespace Rill.Sph.Kernels
             {
                 float3 xj = SortedPositions[(int)j].xyz, vj = SortedVelocities[(int)j].xyz;
                 float rate = RateTerm(C, Xi - xj, Vi - vj);
-                if (M.mask != 0)
+                for (uint subset = M.mask; subset != 0; subset = M.Next(subset))
                 {
-                    for (uint subset = 1; subset < Mirrors.Subsets; subset++)
-                    {
-                        if (M.Mirrored(subset))
-                        {
-                            float3 d = Xi - M.Image(xj, subset);
-                            if (dot(d, d) < C.SmoothingRadius2)
-                                rate += RateTerm(C, d, Vi - Mirrors.ImageVelocity(vj, subset));
-                        }
-                    }
+                    float3 d = Xi - M.Image(xj, subset);
+                    if (dot(d, d) < C.SmoothingRadius2)
+                        rate += RateTerm(C, d, Vi - Mirrors.ImageVelocity(vj, subset));
                 }
                 Sum += rate;
             }
@@ -116,17 +104,11 @@ namespace Rill.Sph.Kernels
                 float3 xj = SortedPositions[(int)j].xyz;
                 float cij = Ci + Corrections[(int)j];
                 float3 dv = PressureTerm(C, Xi - xj, cij);
-                if (M.mask != 0)
+                for (uint subset = M.mask; subset != 0; subset = M.Next(subset))
                 {
-                    for (uint subset = 1; subset < Mirrors.Subsets; subset++)
-                    {
-                        if (M.Mirrored(subset))
-                        {
-                            float3 d = Xi - M.Image(xj, subset);
-                            if (dot(d, d) < C.SmoothingRadius2)
-                                dv += PressureTerm(C, d, cij);
-                        }
-                    }
+                    float3 d = Xi - M.Image(xj, subset);
+                    if (dot(d, d) < C.SmoothingRadius2)
+                        dv += PressureTerm(C, d, cij);
                 }
                 Dv += dv;
             }
@@ -147,19 +129,13 @@ namespace Rill.Sph.Kernels
                 float3 xj = SortedPositions[(int)j].xyz;
                 AddTerms(Xi - xj, ref Fluid);
                 Count++;
-                if (M.mask != 0)
+                for (uint subset = M.mask; subset != 0; subset = M.Next(subset))
                 {
-                    for (uint subset = 1; subset < Mirrors.Subsets; subset++)
+                    float3 d = Xi - M.Image(xj, subset);
+                    if (dot(d, d) < C.SmoothingRadius2)
                     {
-                        if (M.Mirrored(subset))
-                        {
-                            float3 d = Xi - M.Image(xj, subset);
-                            if (dot(d, d) < C.SmoothingRadius2)
-                            {
-                                AddTerms(d, ref Images);
-                                Count++;
-                            }
-                        }
+                        AddTerms(d, ref Images);
+                        Count++;
                     }
                 }
             }
@@ -206,18 +182,12 @@ namespace Rill.Sph.Kernels
                 Fluid = c.ParticleVolume * Splines.SplineKernel(c, 0), Images = 0, GradientSum = wall.gradient, GradientSquares = 0, Count = 0,
             };
             Dfsph.Search(c, CellStarts, NeighbourList, SortedPositions, NeighbourListWords, particles).ForEach(i, xi, ref body);
-            if (m.mask != 0)
+            for (uint subset = m.mask; subset != 0; subset = m.Next(subset))
             {
-                for (uint subset = 1; subset < Mirrors.Subsets; subset++)
-                {
-                    if (m.Mirrored(subset))
-                    {
-                        float3 d = xi - m.Image(xi, subset);
-                        float r = sqrt(dot(d, d));
-                        body.Images += c.ParticleVolume * Splines.SplineKernel(c, r);
-                        body.GradientSum += 2 * c.ParticleVolume * Splines.SplineGradient(c, d, r);
-                    }
-                }
+                float3 d = xi - m.Image(xi, subset);
+                float r = sqrt(dot(d, d));
+                body.Images += c.ParticleVolume * Splines.SplineKernel(c, r);
+                body.GradientSum += 2 * c.ParticleVolume * Splines.SplineGradient(c, d, r);
             }
             float D = dot(body.GradientSum, body.GradientSum) + body.GradientSquares;
             float factor = D > 1e-6f * c.InvSmoothingRadius * c.InvSmoothingRadius ? 1 / D : 0;
@@ -301,14 +271,8 @@ namespace Rill.Sph.Kernels
             var body = new Dfsph.Pressure { C = c, SortedPositions = sortedPositions, Corrections = corrections, Xi = xi, Ci = ci, M = m, Dv = ci * boundaryTerms[thread].xyz };
             Dfsph.Search(c, cellStarts, neighbourList, sortedPositions, words, particles).ForEach(i, xi, ref body);
             float3 dv = body.Dv;
-            if (m.mask != 0)
-            {
-                for (uint subset = 1; subset < Mirrors.Subsets; subset++)
-                {
-                    if (m.Mirrored(subset))
-                        dv += Dfsph.PressureTerm(c, xi - m.Image(xi, subset), 2 * ci);
-                }
-            }
+            for (uint subset = m.mask; subset != 0; subset = m.Next(subset))
+                dv += Dfsph.PressureTerm(c, xi - m.Image(xi, subset), 2 * ci);
             return dv;
         }
     }

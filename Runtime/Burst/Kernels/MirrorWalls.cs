@@ -7,8 +7,6 @@ namespace Rill.Sph.Kernels
     /// <summary>Shaders/Boundaries/MirrorWalls.hlsl: which faces mirror for a particle.</summary>
     struct Mirrors
     {
-        public const uint Subsets = 8;
-
         public float3 twiceFace;
         public uint mask;
 
@@ -35,6 +33,7 @@ namespace Rill.Sph.Kernels
 
         public static float3 ImageVelocity(float3 v, uint subset) => v * (1 - 2 * Reflected(subset));
 
-        public bool Mirrored(uint subset) => (subset & mask) == subset;
+        /// <summary>NextSubset: the subsets of the near faces from mask down, each once.</summary>
+        public uint Next(uint subset) => (subset - 1) & mask;
     }
 }

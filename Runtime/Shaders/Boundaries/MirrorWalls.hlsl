@@ -53,9 +53,10 @@ float3 Image(float3 x, uint subset, Mirrors m)
 // The image's velocity: its normal parts reversed, the container standing still.
 float3 ImageVelocity(float3 v, uint subset) { return v * (1 - 2 * Reflected(subset)); }
 
-// True if the subset's faces are all near x_i.
-bool Mirrored(uint subset, Mirrors m) { return (subset & m.mask) == subset; }
-
-#define MIRROR_SUBSETS 8
+// The subsets of the faces near x_i are the non-empty subsets of m.mask, each an image: a loop takes them
+// from m.mask down, for (subset = m.mask; subset != 0; subset = NextSubset(subset, m)), and visits none far
+// from every face. (Testing each of the seven subsets for every neighbour cost a quarter of the density
+// solve's time in scene S, performance.md.)
+uint NextSubset(uint subset, Mirrors m) { return (subset - 1) & m.mask; }
 
 #endif
