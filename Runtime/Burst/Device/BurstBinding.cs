@@ -35,6 +35,8 @@ namespace Rill.Sph
         struct Field
         {
             public FieldInfo Info;
+            /// <summary>What the field binds by: the buffer's or loose constant's name, or the constant buffer's (its type's).</summary>
+            public string Name;
             public Role Role;
             public int Offset, Size;
             public MethodInfo View;
@@ -64,15 +66,15 @@ namespace Rill.Sph
                 switch (field.Role)
                 {
                     case Role.Constants:
-                        if (!constants.TryGetValue(field.Info.FieldType.Name, out BurstComputeBuffer cbuffer))
-                            throw new InvalidOperationException($"{shader}.{kernel.Name}: constant buffer {field.Info.FieldType.Name} is not set");
+                        if (!constants.TryGetValue(field.Name, out BurstComputeBuffer cbuffer))
+                            throw new InvalidOperationException($"{shader}.{kernel.Name}: constant buffer {field.Name} is not set");
                         NativeArray<byte> bytes = cbuffer.Bytes;
                         if (bytes.Length < field.Size)
-                            throw new InvalidOperationException($"{shader}.{kernel.Name}: constant buffer {field.Info.FieldType.Name} holds {bytes.Length} bytes, the struct {field.Size}");
+                            throw new InvalidOperationException($"{shader}.{kernel.Name}: constant buffer {field.Name} holds {bytes.Length} bytes, the struct {field.Size}");
                         UnsafeUtility.MemCpy(at + field.Offset, NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(bytes), field.Size);
                         break;
                     case Role.Loose:
-                        loose.TryGetValue(field.Info.Name, out int value);
+                        loose.TryGetValue(field.Name, out int value);
                         *(int*)(at + field.Offset) = value;
                         break;
                     case Role.GroupsX:
@@ -92,12 +94,12 @@ namespace Rill.Sph
             {
                 Field field = fields[f];
                 if (field.Role != Role.Buffer) continue;
-                if (!buffers.TryGetValue(field.Info.Name, out BurstComputeBuffer buffer))
-                    throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Info.Name} is not set (SetBuffer binds per kernel)");
+                if (!buffers.TryGetValue(field.Name, out BurstComputeBuffer buffer))
+                    throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Name} is not set (SetBuffer binds per kernel)");
                 NativeArray<byte> bytes = buffer.Bytes;
                 if (buffer == viewed[f]) continue;
                 if (buffer.Stride != field.Size)
-                    throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Info.Name} has stride {buffer.Stride} but the kernel reads elements of {field.Size} bytes ({field.Info.FieldType.GetGenericArguments()[0].Name})");
+                    throw new InvalidOperationException($"{shader}.{kernel.Name}: buffer {field.Name} has stride {buffer.Stride} but the kernel reads elements of {field.Size} bytes ({field.Info.FieldType.GetGenericArguments()[0].Name})");
                 rebound ??= bound;
                 field.Info.SetValue(rebound, field.View.Invoke(bytes, new object[] { 1 }));
                 viewed[f] = buffer;
@@ -115,11 +117,11 @@ namespace Rill.Sph
                 if (type.IsGenericType && type.GetGenericTypeDefinition() == typeof(NativeArray<>))
                 {
                     Type element = type.GetGenericArguments()[0];
-                    layout.Add(new Field { Info = info, Role = Role.Buffer, Size = SizeOf(element), View = reinterpret.MakeGenericMethod(element) });
+                    layout.Add(new Field { Info = info, Name = info.Name, Role = Role.Buffer, Size = SizeOf(element), View = reinterpret.MakeGenericMethod(element) });
                     continue;
                 }
                 Role role = type == typeof(int) || type == typeof(uint) ? (info.Name == "ThreadGroupsX" ? Role.GroupsX : Role.Loose) : Role.Constants;
-                layout.Add(new Field { Info = info, Role = role, Offset = UnsafeUtility.GetFieldOffset(info), Size = SizeOf(type) });
+                layout.Add(new Field { Info = info, Name = role == Role.Constants ? type.Name : info.Name, Role = role, Offset = UnsafeUtility.GetFieldOffset(info), Size = SizeOf(type) });
             }
             return layout.ToArray();
         }
