@@ -125,6 +125,13 @@ namespace Rill.Sph.Host.Validation
         /// <summary>The piston's speed (m/s); incompressible water ahead of it moves with it.</summary>
         public const double PistonSpeed = 0.5;
 
+        /// <summary>
+        /// Float's gaps between the box and the side walls (m): one spacing, where the walls' mirrors hold a single layer
+        /// of water against the box and no image of the box (methods.md, Open problems), and five, where the box floats
+        /// in open water.
+        /// </summary>
+        public const float NarrowGap = 0.01f, OpenGap = 0.05f;
+
         public sealed class Floating
         {
             public double BodyDensity, Draught, ArchimedesDraught, BottomAboveFloor, FinalSpeed, WallSeconds;
@@ -135,17 +142,19 @@ namespace Rill.Sph.Host.Validation
         }
 
         /// <summary>
-        /// A box of the given density (kg/m^3) let go at its Archimedes draught in a narrow tank of water, its rotation
-        /// frozen (a box this tall is not stable upright); after duration, the mean draught over the last third (water
-        /// level far from the box minus the box's bottom) against Archimedes' (rho_b / rho0) times its height.
+        /// A box 6 cm deep of the given density (kg/m^3) let go at its Archimedes draught in a tank of water that leaves
+        /// sideGap (m) between the box and each side wall, its rotation frozen (a box this tall is not stable upright);
+        /// after duration, the mean draught over the last third (water level far from the box minus the box's bottom)
+        /// against Archimedes' (rho_b / rho0) times its height.
         /// </summary>
-        public static Floating Float(IComputeDevice device, double density, double duration, float spacing = 0.01f)
+        public static Floating Float(IComputeDevice device, double density, double duration, float spacing = 0.01f, float sideGap = NarrowGap)
         {
-            FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.3f, 0.08f)), spacing);
-            const float depth = 0.15f, halfHeight = 0.05f;
-            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.4f, depth, 0.08f))));
+            const float depth = 0.15f, halfHeight = 0.05f, halfDepth = 0.03f;
+            float tankDepth = 2 * (halfDepth + sideGap);
+            FluidScene scene = Water(new Box(Vector3.Zero, new Vector3(0.4f, 0.3f, tankDepth)), spacing);
+            scene.Blocks.Add(new FluidBlock(new Box(Vector3.Zero, new Vector3(0.4f, depth, tankDepth))));
             double archimedes = Math.Min(density / scene.Settings.RestDensity, 1) * 2 * halfHeight;
-            var box = FluidCollider.Box(new Vector3(0.2f, depth - (float)archimedes + halfHeight, 0.04f), new Vector3(0.06f, halfHeight, 0.03f));
+            var box = FluidCollider.Box(new Vector3(0.2f, depth - (float)archimedes + halfHeight, tankDepth / 2), new Vector3(0.06f, halfHeight, halfDepth));
             scene.Colliders.Add(box);
             using var solver = Runner.Open(device, scene);
             var body = RigidBody.Solid(box, density);
@@ -222,14 +231,18 @@ namespace Rill.Sph.Host.Validation
             };
 
             double settle = size == CaseSize.Full ? 1.5 : 0.6;
-            Floating light = Float(device, 500, settle), heavy = Float(device, 2000, settle);
-            yield return new CaseResult("buoyancy: a box of 500 kg/m^3 floats at Archimedes' draught",
-                $"draught {1000 * light.Draught:0.#} mm against {1000 * light.ArchimedesDraught:0.#} ({100 * light.DraughtError:+0.#;-0.#} %)", "within 5 %",
-                Math.Abs(light.DraughtError) <= 0.05)
+            foreach (float gap in new[] { OpenGap, NarrowGap })
             {
-                Kind = CaseKind.Target,
-                Data = { ["draught"] = light.Draught, ["archimedes"] = light.ArchimedesDraught, ["particles"] = light.Particles, ["steps"] = light.Steps },
-            };
+                Floating light = Float(device, 500, settle, sideGap: gap);
+                yield return new CaseResult($"buoyancy: a box of 500 kg/m^3 floats at Archimedes' draught, {100 * gap:0} cm from the side walls",
+                    $"draught {1000 * light.Draught:0.#} mm against {1000 * light.ArchimedesDraught:0.#} ({100 * light.DraughtError:+0.#;-0.#} %)", "within 5 %",
+                    Math.Abs(light.DraughtError) <= 0.05)
+                {
+                    Kind = CaseKind.Target,
+                    Data = { ["sideGap"] = gap, ["draught"] = light.Draught, ["archimedes"] = light.ArchimedesDraught, ["particles"] = light.Particles, ["steps"] = light.Steps },
+                };
+            }
+            Floating heavy = Float(device, 2000, settle);
             yield return new CaseResult("buoyancy: a box of 2000 kg/m^3 sinks",
                 $"bottom {1000 * heavy.BottomAboveFloor:0.#} mm above the floor, speed {heavy.FinalSpeed:0.###} m/s", "on the floor (within 2 spacings)",
                 heavy.BottomAboveFloor <= 0.02)
