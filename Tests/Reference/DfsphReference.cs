@@ -76,6 +76,9 @@ namespace Rill.Sph.Core
         /// <summary>The constant-density solve's final error eta = mean_i r_i (Residual).</summary>
         public double DensityError { get; private set; }
 
+        /// <summary>The largest |a| that the last step's constant-density solve gave a particle, (v - v*) / dt (m/s^2).</summary>
+        public double PressureAccelerationPeak { get; private set; }
+
         protected override double Substep()
         {
             ComputeDensityAndFactor();
@@ -93,11 +96,15 @@ namespace Rill.Sph.Core
             }
 
             // No sound speed: the incompressible solve has no acoustic limit, only the CFL condition on velocity.
-            double dt = ChooseTimeStep(0, accelerations);
+            double dt = ChooseTimeStep(0, accelerations, PressureAccelerationPeak);
             for (int i = 0; i < Count; i++)
                 Velocities[i] += dt * accelerations[i];
 
+            var predicted = (Double3[])Velocities.Clone();
             (DensityIterations, DensityError) = Solve(Kappa, divergence: false, dt);
+            PressureAccelerationPeak = 0;
+            for (int i = 0; i < Count; i++)
+                PressureAccelerationPeak = Math.Max(PressureAccelerationPeak, (Velocities[i] - predicted[i]).Length / dt);
             for (int i = 0; i < Count; i++)
                 Pressures[i] = Kappa[i] * Densities[i] * Densities[i] / RestDensity;
 

@@ -144,14 +144,15 @@ namespace Rill.Sph.Core
 
         /// <summary>
         /// methods.md "Dfsph" step 4: min(TimeStep, lambda h / (c + max|v|), lambda sqrt(h / max|a|),
-        /// 0.125 h^2 / nu) with AdaptiveTimeStep (Morris et al. 1997, sec. 2.4), else TimeStep.
+        /// 0.125 h^2 / nu) with AdaptiveTimeStep (Morris et al. 1997, sec. 2.4), else TimeStep; max|a| also
+        /// over the last step's pressure accelerations, for a method that solves for its pressure.
         /// </summary>
-        protected double ChooseTimeStep(double soundSpeed, Double3[] accelerations)
+        protected double ChooseTimeStep(double soundSpeed, Double3[] accelerations, double pressureAcceleration = 0)
         {
             double dt = Settings.TimeStep;
             if (!Settings.AdaptiveTimeStep) return dt;
 
-            double maxSpeed = 0, maxAcceleration = 0, closing = 0;
+            double maxSpeed = 0, maxAcceleration = pressureAcceleration, closing = 0;
             bool walls = Settings.Method == PressureMethod.Dfsph;
             double s = Settings.ParticleSpacing;
             var lo = new Double3(Container.Min);
@@ -172,7 +173,7 @@ namespace Rill.Sph.Core
             double lambda = Settings.CourantNumber, length = Settings.CourantLength;
             dt = Math.Min(dt, Settings.ViscousTimeLimit);
             if (soundSpeed + maxSpeed > 0) dt = Math.Min(dt, lambda * length / (soundSpeed + maxSpeed));
-            if (maxAcceleration > 0) dt = Math.Min(dt, lambda * Math.Sqrt(length / maxAcceleration));
+            if (maxAcceleration > 0) dt = Math.Min(dt, lambda * Math.Sqrt(0.5 * length / maxAcceleration));
             if (closing > 0) dt = Math.Min(dt, lambda / closing);
             return dt;
         }

@@ -98,6 +98,7 @@ namespace Rill.Sph
                 BurstKernel.PerGroupOf<FinishIteration>("FinishDivergenceIteration", Dfsph.FinishThreads, job => job.For(Dfsph.DivergenceSolve)),
                 BurstKernel.PerGroupOf<FinishIteration>("FinishDensityIteration", Dfsph.FinishThreads, job => job.For(Dfsph.DensitySolve)),
                 BurstKernel.PerThread<PredictVelocity>("PredictVelocity", Dfsph.Threads),
+                BurstKernel.PerThread<MeasurePressureAcceleration>("MeasurePressureAcceleration", Dfsph.Threads),
             },
         };
 

@@ -471,14 +471,34 @@ namespace Rill.Sph.Kernels
         [ReadOnly] public NativeArray<uint> LiveCount;
         [ReadOnly] public NativeArray<float4> Forces, StepClock;
         [ReadOnly] public NativeArray<float> Densities;
-        public NativeArray<float4> SortedVelocities;
+        public NativeArray<float4> SortedVelocities, PredictedVelocities;
 
         public void Execute(int i)
         {
             if (i >= LiveCount[0]) return;
             float3 a = Forces[i].xyz / Densities[i] + Hlsl.xyz(FluidConstants.Gravity);
             float4 v = SortedVelocities[i];
-            SortedVelocities[i] = new float4(v.xyz + StepClock[0].x * a, v.w);
+            float3 predicted = v.xyz + StepClock[0].x * a;
+            SortedVelocities[i] = new float4(predicted, v.w);
+            PredictedVelocities[i] = new float4(predicted, 0);
+        }
+    }
+
+    [BurstCompile]
+    struct MeasurePressureAcceleration : IJobParallelFor
+    {
+        [ReadOnly] public NativeArray<uint> LiveCount;
+        [ReadOnly] public NativeArray<float4> SortedVelocities, PredictedVelocities, StepClock;
+        [NativeDisableParallelForRestriction] public NativeArray<uint> PressureAccelerationPeak;
+
+        public void Execute(int i)
+        {
+            float dt = StepClock[0].x;
+            if (i >= LiveCount[0] || dt <= 0) return;
+            float3 a = (SortedVelocities[i].xyz - PredictedVelocities[i].xyz) / dt;
+            uint squared = asuint(dot(a, a));
+            if (squared > PressureAccelerationPeak[0])
+                Hlsl.InterlockedMax(PressureAccelerationPeak, 0, squared);
         }
     }
 }

@@ -19,5 +19,18 @@ namespace Rill.Sph.Kernels
             int* words = (int*)NativeArrayUnsafeUtility.GetUnsafePtr(buffer);
             return unchecked((uint)Interlocked.Add(ref words[index], (int)value) - value);
         }
+
+        /// <summary>InterlockedMax(buffer[index], value) on unsigned words.</summary>
+        public static unsafe void InterlockedMax(NativeArray<uint> buffer, uint index, uint value)
+        {
+            int* words = (int*)NativeArrayUnsafeUtility.GetUnsafePtr(buffer);
+            int seen = Volatile.Read(ref words[index]);
+            while (unchecked((uint)seen) < value)
+            {
+                int before = Interlocked.CompareExchange(ref words[index], unchecked((int)value), seen);
+                if (before == seen) return;
+                seen = before;
+            }
+        }
     }
 }

@@ -72,6 +72,7 @@ namespace Rill.Sph.Kernels
         [ReadOnly] public NativeArray<uint> LiveCount;
         [ReadOnly] public NativeArray<float4> MotionMaxima;
         [NativeDisableParallelForRestriction] public NativeArray<float4> StepClock;
+        [NativeDisableParallelForRestriction] public NativeArray<uint> PressureAccelerationPeak;
 
         public unsafe void Execute(int group)
         {
@@ -92,7 +93,8 @@ namespace Rill.Sph.Kernels
                 for (uint thread = 0; thread < stride; thread++)
                     blockMaxima[thread] = max(blockMaxima[thread], blockMaxima[thread + stride]);
 
-            float v2 = blockMaxima[0].x, a2 = blockMaxima[0].y, closing = blockMaxima[0].z;
+            float v2 = blockMaxima[0].x, a2 = max(blockMaxima[0].y, asfloat(PressureAccelerationPeak[0])), closing = blockMaxima[0].z;
+            PressureAccelerationPeak[0] = 0;
             float dt = c.TimeStep;
             if (c.AdaptiveStep != 0)
             {
@@ -100,7 +102,7 @@ namespace Rill.Sph.Kernels
                 if (c.SoundSpeed + v2 > 0)
                     dt = min(dt, c.CourantNumber * c.CourantLength / (c.SoundSpeed + sqrt(v2)));
                 if (a2 > 0)
-                    dt = min(dt, c.CourantNumber * sqrt(c.CourantLength / sqrt(a2)));
+                    dt = min(dt, c.CourantNumber * sqrt(0.5f * c.CourantLength / sqrt(a2)));
                 if (closing > 0)
                     dt = min(dt, c.CourantNumber / closing);
             }

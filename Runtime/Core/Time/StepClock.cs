@@ -29,6 +29,8 @@ namespace Rill.Sph.Core
             // A thread per block of ParticlesPerBlock particles, a group per threads blocks.
             blocksSlot = frame.AddSlot("motion blocks", FrameSchedule.Rule.PerLive, (uint)(ParticlesPerBlock * threads), groupSize: threads);
             IComputeBuffer maxima = context.Create(ComputeBufferKind.Structured, Math.Max(1, (context.Capacity + ParticlesPerBlock - 1) / ParticlesPerBlock), 16);
+            PressureAccelerationPeak = context.Create(ComputeBufferKind.Structured, 1, sizeof(uint));
+            PressureAccelerationPeak.SetData(new uint[1]);
 
             ParticleBuffers p = context.Particles;
             p.Bind(shader, reduceKernel, chooseKernel);
@@ -39,7 +41,15 @@ namespace Rill.Sph.Core
             shader.SetBuffer(reduceKernel, "MotionMaxima", maxima);
             shader.SetBuffer(chooseKernel, "MotionMaxima", maxima);
             shader.SetBuffer(chooseKernel, "StepClock", frame.Clock);
+            shader.SetBuffer(chooseKernel, "PressureAccelerationPeak", PressureAccelerationPeak);
         }
+
+        /// <summary>
+        /// The largest |a|^2 that the last substep's pressure solve gave a particle, as float bits (a method that solves
+        /// for its pressure writes it, Dfsph's MeasurePressureAcceleration): the force condition reads it with the
+        /// non-pressure accelerations and clears it.
+        /// </summary>
+        public IComputeBuffer PressureAccelerationPeak { get; }
 
         /// <summary>
         /// Chooses this substep's dt from the sorted velocities and the forces of this substep, or with fixed steps

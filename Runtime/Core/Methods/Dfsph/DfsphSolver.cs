@@ -6,7 +6,8 @@ namespace Rill.Sph.Core
     /// <summary>
     /// Bender &amp; Koschier 2017 (Shaders/Methods/Dfsph/Dfsph.compute and Documentation~/methods.md):
     /// density and factor, the divergence-free solve, the non-pressure forces (NonPressureForces), the clock
-    /// (CFL on velocity and the walls' limit), the predicted velocity, the constant-density solve, the
+    /// (CFL on velocity, the walls' limit, the force condition with the last solve's accelerations), the predicted
+    /// velocity, the constant-density solve and its accelerations (MeasurePressureAcceleration), the
     /// velocity-level contact, then the particles move. Each solve is Begin (a pass that gates the warm
     /// start), the warm start's Apply, then rounds of (Apply, Residual, Finish) after a first Residual and Finish.
     ///
@@ -22,9 +23,10 @@ namespace Rill.Sph.Core
         const int InitialRounds = 16;
 
         readonly IComputeShader shader;
-        readonly int factorKernel, predictKernel;
+        readonly int factorKernel, predictKernel, measureKernel;
         readonly int[] beginKernels, applyKernels, residualKernels, finishKernels;
-        readonly IComputeBuffer constants, factors, divergenceFactors, fluidDensities, boundaryTerms, corrections, divergencePressures, residualSums, solveStates, solveStats;
+        readonly IComputeBuffer constants, factors, divergenceFactors, fluidDensities, boundaryTerms, corrections, divergencePressures, predictedVelocities,
+            residualSums, solveStates, solveStats;
         readonly int[] roundSlots = new int[2];
         // Step: the rounds recorded before the first readback, last substep's plus one. A frame: the rounds recorded.
         readonly int[] stepRounds = { 1, 2 };
@@ -37,6 +39,7 @@ namespace Rill.Sph.Core
             shader = context.Device.LoadShader("Dfsph");
             factorKernel = shader.FindKernel("ComputeDensityAndFactor");
             predictKernel = shader.FindKernel("PredictVelocity");
+            measureKernel = shader.FindKernel("MeasurePressureAcceleration");
             beginKernels = new[] { shader.FindKernel("BeginDivergenceSolve"), shader.FindKernel("BeginDensitySolve") };
             applyKernels = new[] { shader.FindKernel("ApplyDivergencePressure"), shader.FindKernel("ApplyDensityPressure") };
             residualKernels = new[] { shader.FindKernel("ComputeDivergenceResidual"), shader.FindKernel("ComputeDensityResidual") };
@@ -59,6 +62,7 @@ namespace Rill.Sph.Core
             boundaryTerms = context.Create(ComputeBufferKind.Structured, n, 16);
             corrections = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
             divergencePressures = context.Create(ComputeBufferKind.Structured, n, sizeof(float));
+            predictedVelocities = context.Create(ComputeBufferKind.Structured, n, 16);
             residualSums = context.Create(ComputeBufferKind.Structured, SubstepContext.GroupsFor(n, shader, residualKernels[0]), sizeof(float));
             solveStates = context.Create(ComputeBufferKind.Structured, 2, 16);
             solveStats = context.Create(ComputeBufferKind.Structured, 2, 16);
@@ -122,7 +126,7 @@ namespace Rill.Sph.Core
             // Loose constants every kernel of the file carries; Solve sets them for its own.
             shader.SetInt("RoundSlot", roundSlots[0]);
             shader.SetInt("PlannedRounds", 0);
-            int[] kernels = { factorKernel, predictKernel, beginKernels[0], beginKernels[1], applyKernels[0], applyKernels[1],
+            int[] kernels = { factorKernel, predictKernel, measureKernel, beginKernels[0], beginKernels[1], applyKernels[0], applyKernels[1],
                 residualKernels[0], residualKernels[1], finishKernels[0], finishKernels[1] };
             foreach (int kernel in kernels)
             {
@@ -142,6 +146,8 @@ namespace Rill.Sph.Core
                 shader.SetBuffer(kernel, "DispatchArguments", Context.Frame.Arguments);
                 shader.SetBuffer(kernel, "Forces", Context.Forces);
                 shader.SetBuffer(kernel, "StepClock", Context.Frame.Clock);
+                shader.SetBuffer(kernel, "PredictedVelocities", predictedVelocities);
+                shader.SetBuffer(kernel, "PressureAccelerationPeak", Context.Clock.PressureAccelerationPeak);
             }
         }
 
@@ -155,6 +161,7 @@ namespace Rill.Sph.Core
             Context.Clock.Choose(settings.AdaptiveTimeStep);
             Context.Dispatch(shader, predictKernel);
             Solve(DensitySolve, dfsph, synchronous);
+            Context.Dispatch(shader, measureKernel);
             // The contact in Advect writes the impulses that Accumulate reads; the colliders move after both.
             Context.Integrator.AdvectParticles();
             Context.ColliderImpulses?.Accumulate(divergencePressures, Context.ColliderCount);
