@@ -34,6 +34,15 @@ namespace Rill.Sph.Tests.Host
         }
 
         [Test]
+        public void TheGapToAPeersFrontIsItsLargestRelativeDifferenceFromHalfToThree()
+        {
+            var peer = PeerFronts.SplishSplashA32;
+            var ahead = peer.Select(p => (p.T, Z: p.T >= 0.5 && p.T <= 3 ? p.Z * (p.T == 2.0 ? 1.08 : 1.02) : p.Z * 2)).ToArray();
+            Assert.That(WallCases.FrontGap(peer, peer), Is.EqualTo(0).Within(1e-12));
+            Assert.That(WallCases.FrontGap(ahead, peer), Is.EqualTo(0.08).Within(1e-9), "T outside [0.5, 3] does not count; the worst point does");
+        }
+
+        [Test]
         public void AFrontOnMartinAndMoyceIsWithinTheBand()
         {
             WallCases.FrontResult f = Front((T, Z) => Z);

@@ -123,7 +123,7 @@ namespace Rill.Sph.Host.Validation
             return result;
         }
 
-        static double Interpolate(List<(double T, double Z)> curve, double T)
+        static double Interpolate(IReadOnlyList<(double T, double Z)> curve, double T)
         {
             for (int i = 1; i < curve.Count; i++)
                 if (curve[i].T >= T)
@@ -136,11 +136,11 @@ namespace Rill.Sph.Host.Validation
         }
 
         /// <summary>Largest |Z_a(T) / Z_b(T) - 1| over T in [0.5, 3] in steps of 0.1.</summary>
-        public static double FrontGap(FrontResult a, FrontResult b)
+        public static double FrontGap(IReadOnlyList<(double T, double Z)> a, IReadOnlyList<(double T, double Z)> b)
         {
             double worst = 0;
             for (double T = 0.5; T <= 3.0 + 1e-9; T += 0.1)
-                worst = Math.Max(worst, Math.Abs(Interpolate(a.Front, T) / Interpolate(b.Front, T) - 1));
+                worst = Math.Max(worst, Math.Abs(Interpolate(a, T) / Interpolate(b, T) - 1));
             return worst;
         }
 
@@ -227,7 +227,7 @@ namespace Rill.Sph.Host.Validation
             // The idealised dam break from a/16 to a/64, 4 spacings deep between mirrors (a 2-D flow): converged at a/32
             // within 3 % of a/64, and each refinement moving the front less than the one before.
             var runs = new[] { 16, 32, 64 }.Select(n => DamBreak(device, $"a/{n}", 0.1f, n, 4, 2f)).ToList();
-            double coarse = FrontGap(runs[0], runs[2]), fine = FrontGap(runs[1], runs[2]), step = FrontGap(runs[0], runs[1]);
+            double coarse = FrontGap(runs[0].Front, runs[2].Front), fine = FrontGap(runs[1].Front, runs[2].Front), step = FrontGap(runs[0].Front, runs[1].Front);
             yield return new CaseResult("dam break converges: a/16, a/32 against a/64 (4 spacings deep, slip walls)",
                 $"a/32 within {100 * fine:0.#}% of a/64, a/16 within {100 * coarse:0.#}% ({string.Join(", ", runs.Select(r => $"{r.Name}: {r.Particles} p., {r.Catches} caught, {r.WallSeconds:0} s"))})",
                 $"a/32 within {100 * ConvergedLimit}%, |a/16 - a/32| > |a/32 - a/64|", fine <= ConvergedLimit && step > fine && runs.All(r => r.Catches == 0))
@@ -235,6 +235,20 @@ namespace Rill.Sph.Host.Validation
                 Kind = CaseKind.Target,
                 Data = { ["runs"] = runs.Select(r => new Dictionary<string, object> { ["name"] = r.Name, ["particles"] = r.Particles, ["catches"] = r.Catches,
                     ["front"] = r.Front.Select(p => new[] { p.T, p.Z }).ToList(), ["wallSeconds"] = r.WallSeconds }).ToList() },
+            };
+
+            // The same scene run by SPlisHSPlasH DFSPH at the same resolution (PeerFronts, its 2-D mode against Rill's slab
+            // between mirrors), and both against Martin & Moyce: which part of the front's lead is the model's.
+            double peer32 = FrontGap(runs[1].Front, PeerFronts.SplishSplashA32), peer64 = FrontGap(runs[2].Front, PeerFronts.SplishSplashA64);
+            var peer = new FrontResult { Name = "SPlisHSPlasH a/32" };
+            peer.Front.AddRange(PeerFronts.SplishSplashA32);
+            double rillAhead = runs[1].AgainstMartinMoyce().ahead, peerAhead = peer.AgainstMartinMoyce().ahead;
+            yield return new CaseResult("dam break a/32 against SPlisHSPlasH 2.16 DFSPH at a/32 (2-D, its own set-up)",
+                $"within {100 * peer32:0.#}% of it (a/64: {100 * peer64:0.#}%); ahead of Martin & Moyce by {100 * rillAhead:0.#}% at most, SPlisHSPlasH by {100 * peerAhead:0.#}%",
+                $"within {100 * ConvergedLimit}%", peer32 <= ConvergedLimit)
+            {
+                Kind = CaseKind.Target,
+                Data = { ["gapA32"] = peer32, ["gapA64"] = peer64, ["aheadOfMartinMoyce"] = rillAhead, ["peerAheadOfMartinMoyce"] = peerAhead },
             };
         }
     }
