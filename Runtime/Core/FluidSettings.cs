@@ -51,8 +51,9 @@ namespace Rill.Sph.Core
                 "Length of one substep (s); with adaptiveTimeStep, the longest a substep may be.", unit: "s",
                 rule: "without adaptiveTimeStep at most the stability limit min(0.5 h / c, 0.125 h² ρ0 / μ)"),
             Setting.Flag(nameof(AdaptiveTimeStep), (FluidSettings s) => ref s.AdaptiveTimeStep,
-                "Choose each substep on the GPU: min(timeStep, λ h / (c + v_max), λ √(h / a_max), 0.125 h² ρ0 / μ) (Morris, Fox & Zhu 1997, " +
-                "sec. 2.4), c the method's speed of sound (√k, wcsph.soundSpeed; none for Dfsph, whose limit is the CFL condition on velocity)."),
+                "Choose each substep on the GPU: min(timeStep, λ h / (c + v_max), λ √(h / 2 a_max), 0.125 h² ρ0 / μ) (Morris, Fox & Zhu 1997, " +
+                "sec. 2.4), c the method's speed of sound (√k, wcsph.soundSpeed; none for Dfsph, whose limit is the CFL condition on velocity), " +
+                "a_max over the non-pressure accelerations and Dfsph's last pressure solve."),
             Setting.Number(nameof(CourantNumber), (FluidSettings s) => ref s.CourantNumber, Interval.OpenClosed(0f, MaxCourantNumber),
                 "λ in the adaptive step's limits; Morris et al. use 0.25."),
             Setting.Number(nameof(Restitution), (FluidSettings s) => ref s.Restitution, Interval.Closed(0f, 1f),

@@ -243,12 +243,17 @@ namespace Rill.Sph.Host.Validation
             var peer = new FrontResult { Name = "SPlisHSPlasH a/32" };
             peer.Front.AddRange(PeerFronts.SplishSplashA32);
             double rillAhead = runs[1].AgainstMartinMoyce().ahead, peerAhead = peer.AgainstMartinMoyce().ahead;
+            // Where the lead is made: how far each front moves from T = 2 to 3, after the peer's column has packed to rho0.
+            double Late(IReadOnlyList<(double T, double Z)> front) => Interpolate(front, 3) - Interpolate(front, 2);
+            double rillLate = Late(runs[1].Front), peerLate = Late(PeerFronts.SplishSplashA32), experimentLate = Late(Experiments.MartinMoyce);
             yield return new CaseResult("dam break a/32 against SPlisHSPlasH 2.16 DFSPH at a/32 (2-D, its own set-up)",
-                $"within {100 * peer32:0.#}% of it (a/64: {100 * peer64:0.#}%); ahead of Martin & Moyce by {100 * rillAhead:0.#}% at most, SPlisHSPlasH by {100 * peerAhead:0.#}%",
+                $"within {100 * peer32:0.#}% of it (a/64: {100 * peer64:0.#}%); ahead of Martin & Moyce by {100 * rillAhead:0.#}% at most, SPlisHSPlasH by {100 * peerAhead:0.#}%; " +
+                $"from T = 2 to 3 the front moves {rillLate:0.00} a, SPlisHSPlasH's {peerLate:0.00}, Martin & Moyce's {experimentLate:0.00}",
                 $"within {100 * ConvergedLimit}%", peer32 <= ConvergedLimit)
             {
                 Kind = CaseKind.Target,
-                Data = { ["gapA32"] = peer32, ["gapA64"] = peer64, ["aheadOfMartinMoyce"] = rillAhead, ["peerAheadOfMartinMoyce"] = peerAhead },
+                Data = { ["gapA32"] = peer32, ["gapA64"] = peer64, ["aheadOfMartinMoyce"] = rillAhead, ["peerAheadOfMartinMoyce"] = peerAhead,
+                    ["lateAdvance"] = rillLate, ["peerLateAdvance"] = peerLate, ["martinMoyceLateAdvance"] = experimentLate },
             };
         }
     }
