@@ -183,25 +183,13 @@ namespace Rill.Sph.Host.Validation
 
             foreach (var (T, Z) in Experiments.MartinMoyce.Where(p => p.T <= untilT))
             {
-                double simulated = Interpolate(result.Front, T);
+                double simulated = FrontCurve.At(result.Front, T);
                 result.Compared.Add((T, Z, simulated));
             }
             var errors = result.Compared.Select(c => Math.Abs(c.simulated - c.measured) / c.measured).ToList();
             result.MeanError = errors.Average();
             result.MaxError = errors.Max();
             return result;
-        }
-
-        static double Interpolate(List<(double T, double Z)> curve, double T)
-        {
-            for (int i = 1; i < curve.Count; i++)
-                if (curve[i].T >= T)
-                {
-                    var (t0, z0) = curve[i - 1];
-                    var (t1, z1) = curve[i];
-                    return z0 + (z1 - z0) * (T - t0) / Math.Max(t1 - t0, 1e-12);
-                }
-            return curve[curve.Count - 1].Z;
         }
 
         // ---------------------------------------------------------------- conservation

@@ -63,11 +63,7 @@ namespace Rill.Sph.Host.Validation
             public readonly List<(double T, double Z)> Front = new List<(double, double)>();
 
             /// <summary>(sim - Martin &amp; Moyce) / Martin &amp; Moyce at their points up to T = 3: most ahead, most behind.</summary>
-            public (double ahead, double behind) AgainstMartinMoyce()
-            {
-                var errors = Experiments.MartinMoyce.Where(p => p.T <= 3).Select(p => (Interpolate(Front, p.T) - p.Z) / p.Z).ToList();
-                return (errors.Max(), -errors.Min());
-            }
+            public (double ahead, double behind) AgainstMartinMoyce() => FrontCurve.AgainstMartinMoyce(Front);
 
             /// <summary>
             /// Against the band of the two experiments (issue 18, item 7): at Martin &amp; Moyce's points up to T = 3, how far
@@ -76,11 +72,10 @@ namespace Rill.Sph.Host.Validation
             /// </summary>
             public double AheadOfTheExperiments()
             {
-                var koshizukaOka = Experiments.KoshizukaOka.ToList();
                 return Experiments.MartinMoyce.Where(p => p.T <= 3).Select(p =>
                 {
-                    double upper = Math.Max(p.Z, Interpolate(koshizukaOka, p.T));
-                    return (Interpolate(Front, p.T) - upper) / upper;
+                    double upper = Math.Max(p.Z, FrontCurve.At(Experiments.KoshizukaOka, p.T));
+                    return (FrontCurve.At(Front, p.T) - upper) / upper;
                 }).Max();
             }
         }
@@ -123,24 +118,12 @@ namespace Rill.Sph.Host.Validation
             return result;
         }
 
-        static double Interpolate(IReadOnlyList<(double T, double Z)> curve, double T)
-        {
-            for (int i = 1; i < curve.Count; i++)
-                if (curve[i].T >= T)
-                {
-                    var (t0, z0) = curve[i - 1];
-                    var (t1, z1) = curve[i];
-                    return z0 + (z1 - z0) * (T - t0) / Math.Max(t1 - t0, 1e-12);
-                }
-            return curve[curve.Count - 1].Z;
-        }
-
         /// <summary>Largest |Z_a(T) / Z_b(T) - 1| over T in [0.5, 3] in steps of 0.1.</summary>
         public static double FrontGap(IReadOnlyList<(double T, double Z)> a, IReadOnlyList<(double T, double Z)> b)
         {
             double worst = 0;
             for (double T = 0.5; T <= 3.0 + 1e-9; T += 0.1)
-                worst = Math.Max(worst, Math.Abs(Interpolate(a, T) / Interpolate(b, T) - 1));
+                worst = Math.Max(worst, Math.Abs(FrontCurve.At(a, T) / FrontCurve.At(b, T) - 1));
             return worst;
         }
 
@@ -240,11 +223,9 @@ namespace Rill.Sph.Host.Validation
             // The same scene run by SPlisHSPlasH DFSPH at the same resolution (PeerFronts, its 2-D mode against Rill's slab
             // between mirrors), and both against Martin & Moyce: which part of the front's lead is the model's.
             double peer32 = FrontGap(runs[1].Front, PeerFronts.SplishSplashA32), peer64 = FrontGap(runs[2].Front, PeerFronts.SplishSplashA64);
-            var peer = new FrontResult { Name = "SPlisHSPlasH a/32" };
-            peer.Front.AddRange(PeerFronts.SplishSplashA32);
-            double rillAhead = runs[1].AgainstMartinMoyce().ahead, peerAhead = peer.AgainstMartinMoyce().ahead;
+            double rillAhead = runs[1].AgainstMartinMoyce().ahead, peerAhead = FrontCurve.AgainstMartinMoyce(PeerFronts.SplishSplashA32).ahead;
             // Where the lead is made: how far each front moves from T = 2 to 3, after the peer's column has packed to rho0.
-            double Late(IReadOnlyList<(double T, double Z)> front) => Interpolate(front, 3) - Interpolate(front, 2);
+            double Late(IReadOnlyList<(double T, double Z)> front) => FrontCurve.At(front, 3) - FrontCurve.At(front, 2);
             double rillLate = Late(runs[1].Front), peerLate = Late(PeerFronts.SplishSplashA32), experimentLate = Late(Experiments.MartinMoyce);
             yield return new CaseResult("dam break a/32 against SPlisHSPlasH 2.16 DFSPH at a/32 (2-D, its own set-up)",
                 $"within {100 * peer32:0.#}% of it (a/64: {100 * peer64:0.#}%); ahead of Martin & Moyce by {100 * rillAhead:0.#}% at most, SPlisHSPlasH by {100 * peerAhead:0.#}%; " +
